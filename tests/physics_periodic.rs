@@ -31,8 +31,8 @@ fn periodic_compliance_equals_direct_solves() {
             [("static", [0.0, 0.0, 1.0]), ("dt 1.5 ms", Hht::new(0.0015, -0.1).effective_weights())]
         {
             let a = t.matrices.combination(weights);
-            let mut periodic_factor = SparseCholesky::new(&a).unwrap();
-            let g = PeriodicCompliance::new(&mut periodic_factor, t.nodes(), t.period_elements);
+            let mut periodic_factor = t.factor(weights).unwrap();
+            let g = PeriodicCompliance::new(&mut periodic_factor, &t.rail_dofs, t.period_elements);
             let mut direct = SparseCholesky::new(&a).unwrap();
             let (mut worst, mut scale) = (0.0f64, 0.0f64);
             for &xb in &xs {
@@ -67,7 +67,7 @@ fn non_dividing_period_falls_back_to_the_whole_ring() {
     assert_eq!(t.period_elements, 999);
     let a = t.matrices.combination([0.0, 0.0, 1.0]);
     let mut f = SparseCholesky::new(&a).unwrap();
-    let g = PeriodicCompliance::new(&mut f, t.nodes(), t.period_elements);
+    let g = PeriodicCompliance::new(&mut t.factor([0.0, 0.0, 1.0]).unwrap(), &t.rail_dofs, t.period_elements);
     let b = t.rail_point(149.95);
     let mut u = vec![0.0; t.ndof];
     for (d, s) in b.dofs().iter().zip(&b.shape) {

@@ -1,8 +1,14 @@
-//! Sparse symmetric matrices of the track and their Cholesky factorization (faer).
+//! Sparse symmetric matrices of the track, and faer's general sparse Cholesky factorization.
 //!
 //! The track's mass, damping and stiffness matrices share one sparsity pattern, so they are
 //! stored together ([`TrackMatrices`]) and multiplied in one pass, and any combination
-//! `a M + b C + c K` has that same pattern.
+//! `a M + b C + c K` has that same pattern. In the track's ring numbering the pattern is a band
+//! closed by a few entries, and the step's product runs on that band.
+//!
+//! The time step solves with [`crate::solver::envelope::EnvelopeCholesky`], made for that band
+//! (1.4x faster per solve than [`SparseCholesky`] on the rigid-slab track, 1.6x on the piled
+//! ones). [`SparseCholesky`] (faer, AMD ordering, any pattern) stays as the independent
+//! reference the tests check it against.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::reborrow::ReborrowMut;
@@ -25,13 +31,100 @@ pub struct TrackMatrices {
     values: Vec<[f64; 3]>,
     /// `[m, c]` for every stored entry (the step's product needs only these).
     mass_damping: Vec<[f64; 2]>,
+    /// The same `[m, c]` as a symmetric band, when the DOF order makes one (the track's ring order).
+    band: Option<MassDampingBand>,
+}
+
+/// The lower triangle of `[M, C]` as a band of fixed width `w` (row `i`: columns `i - w ..= i`,
+/// zero-padded), and the few entries outside it (the ring's closure), for the step's product.
+#[derive(Clone, Debug)]
+struct MassDampingBand {
+    w: usize,
+    rows: Vec<[f64; 2]>,
+    /// `(i, j, [m, c])` with `j < i - w`.
+    far: Vec<(usize, usize, [f64; 2])>,
+}
+
+impl MassDampingBand {
+    /// Widest band kept; entries farther from the diagonal go to `far`.
+    const MAX_WIDTH: usize = 16;
+
+    fn new(n: usize, col_ptr: &[usize], row_idx: &[usize], md: &[[f64; 2]]) -> Option<Self> {
+        let lower = || {
+            (0..n)
+                .flat_map(move |c| (col_ptr[c]..col_ptr[c + 1]).map(move |k| (row_idx[k], c, md[k])))
+                .filter(|&(r, c, _)| r >= c)
+        };
+        let w = lower().map(|(r, c, _)| r - c).filter(|&d| d <= Self::MAX_WIDTH).max().unwrap_or(0).max(1);
+        let mut rows = vec![[0.0; 2]; n * (w + 1)];
+        let mut far = Vec::new();
+        for (r, c, v) in lower() {
+            if r - c <= w {
+                rows[r * (w + 1) + w - (r - c)] = v;
+            } else {
+                far.push((r, c, v));
+            }
+        }
+        (far.len() <= n).then_some(Self { w, rows, far })
+    }
+
+    /// `y += [M, C] x` (both triangles).
+    fn mul_add<const W: usize>(&self, x: &[[f64; 2]], y: &mut [f64]) {
+        let w = if W == 0 { self.w } else { W };
+        let n = y.len();
+        let pair = |v: &[f64; 2], x: &[f64; 2]| v[0] * x[0] + v[1] * x[1];
+        for (i, row) in self.rows.chunks_exact(w + 1).enumerate().take(w.min(n)) {
+            for (t, v) in row.iter().enumerate().skip(w - i) {
+                let j = i + t - w;
+                y[i] += pair(v, &x[j]);
+                if j != i {
+                    y[j] += pair(v, &x[i]);
+                }
+            }
+        }
+        for (i, row) in self.rows.chunks_exact(w + 1).enumerate().skip(w) {
+            let xi = x[i];
+            let (diag, row) = row.split_last().expect("w + 1 > 0");
+            let xs = &x[i - w..i];
+            let mut acc = [diag[0] * xi[0], diag[1] * xi[1]];
+            for (v, xj) in row.iter().zip(xs) {
+                acc[0] += v[0] * xj[0];
+                acc[1] += v[1] * xj[1];
+            }
+            for (yj, v) in y[i - w..i].iter_mut().zip(row) {
+                *yj += v[0] * xi[0] + v[1] * xi[1];
+            }
+            y[i] += acc[0] + acc[1];
+        }
+        for &(i, j, v) in &self.far {
+            y[i] += pair(&v, &x[j]);
+            y[j] += pair(&v, &x[i]);
+        }
+    }
 }
 
 impl TrackMatrices {
     /// Builds the matrices from `(row, col, [m, c, k])` entries; duplicates are summed.
     /// The caller adds both triangles of every symmetric contribution.
-    pub fn from_entries(n: usize, mut entries: Vec<(usize, usize, [f64; 3])>) -> Self {
-        entries.sort_unstable_by_key(|&(r, c, _)| (c, r));
+    pub fn from_entries(n: usize, entries: Vec<(usize, usize, [f64; 3])>) -> Self {
+        // bucket by column (counting sort), then sort each short column by row
+        let mut bucket_start = vec![0usize; n + 1];
+        for &(_, c, _) in &entries {
+            bucket_start[c + 1] += 1;
+        }
+        for c in 0..n {
+            bucket_start[c + 1] += bucket_start[c];
+        }
+        let mut fill = bucket_start.clone();
+        let mut sorted = vec![(0usize, 0usize, [0.0; 3]); entries.len()];
+        for e in entries {
+            sorted[fill[e.1]] = e;
+            fill[e.1] += 1;
+        }
+        for c in 0..n {
+            sorted[bucket_start[c]..bucket_start[c + 1]].sort_unstable_by_key(|&(r, _, _)| r);
+        }
+        let entries = sorted;
         let mut col_ptr = vec![0usize; n + 1];
         let mut row_idx = Vec::with_capacity(entries.len());
         let mut values: Vec<[f64; 3]> = Vec::with_capacity(entries.len());
@@ -52,8 +145,9 @@ impl TrackMatrices {
         for c in 0..n {
             col_ptr[c + 1] += col_ptr[c];
         }
-        let mass_damping = values.iter().map(|v| [v[0], v[1]]).collect();
-        Self { n, col_ptr, row_idx, values, mass_damping }
+        let mass_damping: Vec<[f64; 2]> = values.iter().map(|v| [v[0], v[1]]).collect();
+        let band = MassDampingBand::new(n, &col_ptr, &row_idx, &mass_damping);
+        Self { n, col_ptr, row_idx, values, mass_damping, band }
     }
 
     /// Dimension.
@@ -66,16 +160,43 @@ impl TrackMatrices {
         self.row_idx.len()
     }
 
+    /// Every stored entry as `(row, column, [m, c, k])`, column by column.
+    pub fn entries(&self) -> impl Iterator<Item = (usize, usize, &[f64; 3])> + '_ {
+        (0..self.n).flat_map(move |c| {
+            let range = self.col_ptr[c]..self.col_ptr[c + 1];
+            self.row_idx[range.clone()].iter().zip(&self.values[range]).map(move |(&r, v)| (r, c, v))
+        })
+    }
+
     /// `y = M x[.][0] + C x[.][1] + beta p`: the time step's product (see [`crate::solver::hht`]).
     pub fn mul_mass_damping(&self, x: &[[f64; 2]], beta: f64, p: &[f64], y: &mut [f64]) {
+        if let Some(band) = &self.band {
+            for (yk, pk) in y.iter_mut().zip(p).take(self.n) {
+                *yk = beta * pk;
+            }
+            match band.w {
+                1 => band.mul_add::<1>(x, y),
+                2 => band.mul_add::<2>(x, y),
+                3 => band.mul_add::<3>(x, y),
+                4 => band.mul_add::<4>(x, y),
+                5 => band.mul_add::<5>(x, y),
+                6 => band.mul_add::<6>(x, y),
+                7 => band.mul_add::<7>(x, y),
+                8 => band.mul_add::<8>(x, y),
+                _ => band.mul_add::<0>(x, y),
+            }
+            return;
+        }
         for (col, y_col) in y.iter_mut().enumerate().take(self.n) {
             let range = self.col_ptr[col]..self.col_ptr[col + 1];
-            let mut acc = beta * p[col];
+            // the mass and damping sums apart: two independent chains (one SIMD pair)
+            let mut acc = [0.0f64; 2];
             for (&r, v) in self.row_idx[range.clone()].iter().zip(&self.mass_damping[range]) {
                 let xr = x[r];
-                acc += v[0] * xr[0] + v[1] * xr[1];
+                acc[0] += v[0] * xr[0];
+                acc[1] += v[1] * xr[1];
             }
-            *y_col = acc;
+            *y_col = beta * p[col] + acc[0] + acc[1];
         }
     }
 

@@ -3,7 +3,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use super::sparse::SparseCholesky;
+use super::envelope::EnvelopeCholesky;
 use crate::contact::ContactLaw;
 use crate::error::{Error, Result};
 use crate::track::RailPoint;
@@ -24,7 +24,7 @@ pub struct StaticState {
 /// `points` the wheels' rail points, `irregularity` the depth under each wheel.
 pub fn solve_static(
     vehicle: &Vehicle,
-    factor: Option<&mut SparseCholesky>,
+    factor: Option<&mut EnvelopeCholesky>,
     points: &[RailPoint],
     irregularity: &[f64],
     law: &ContactLaw,

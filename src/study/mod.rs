@@ -7,8 +7,6 @@ pub mod report;
 
 use std::path::Path;
 
-use rayon::prelude::*;
-
 use crate::contact::ContactLawKind;
 use crate::error::{Error, Result};
 use crate::irregularity::IrregularitySpec;
@@ -108,22 +106,46 @@ pub fn run_cases(cases: Vec<Case>, progress: bool) -> Result<Vec<Outcome>> {
     } else {
         None
     };
-    // one run per task, so that the long runs (piled tracks, L = 50 m) spread over the cores
-    let outcomes: Vec<Result<Outcome>> = cases
-        .into_par_iter()
-        .with_max_len(1)
-        .map(|case| {
-            let result = run_case(case);
-            if let Some(b) = &bar {
-                b.inc(1);
-            }
-            result
-        })
-        .collect();
+    // Longest runs first (steps x track size), each core taking the next when it is free, so
+    // that no long run is left for the end while the other cores wait.
+    let mut queue: Vec<usize> = (0..cases.len()).collect();
+    queue.sort_by(|&a, &b| estimated_cost(&cases[b]).total_cmp(&estimated_cost(&cases[a])));
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let slots: Vec<std::sync::Mutex<Option<Result<Outcome>>>> =
+        cases.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    let cases: Vec<std::sync::Mutex<Option<Case>>> =
+        cases.into_iter().map(|c| std::sync::Mutex::new(Some(c))).collect();
+    rayon::scope(|scope| {
+        for _ in 0..rayon::current_num_threads() {
+            scope.spawn(|_| loop {
+                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(&i) = queue.get(k) else { break };
+                let case = cases[i].lock().expect("a case lock").take().expect("each case runs once");
+                let result = run_case(case);
+                *slots[i].lock().expect("a result lock") = Some(result);
+                if let Some(b) = &bar {
+                    b.inc(1);
+                }
+            });
+        }
+    });
+    let outcomes: Vec<Result<Outcome>> =
+        slots.into_iter().map(|slot| slot.into_inner().expect("a result lock").expect("every case ran")).collect();
     if let Some(b) = bar {
         b.finish_and_clear();
     }
     outcomes.into_iter().collect()
+}
+
+/// Relative cost of a case: steps times the number of beam DOFs of its track.
+fn estimated_cost(case: &Case) -> f64 {
+    let s = &case.scenario;
+    let layers = match s.track.kind {
+        TrackKind::ErsPiles | TrackKind::ErsPiles3m | TrackKind::ErsPiles6m => 2.0,
+        TrackKind::Rigid => 0.1,
+        _ => 1.0,
+    };
+    s.steps() as f64 * s.track.elements as f64 * layers
 }
 
 fn run_case(case: Case) -> Result<Outcome> {

@@ -9,6 +9,7 @@ pub use description::{Attachment, Layer, Support, TrackDescription};
 pub use types::{BallastSupportLength, BallastedTrack, EmbeddedRail, SlabOnPiles, TrackConfig, TrackKind};
 
 use crate::error::{Error, Result};
+use crate::solver::envelope::EnvelopeCholesky;
 use crate::solver::sparse::TrackMatrices;
 
 /// Where a point of the rail lies on the mesh.
@@ -20,12 +21,14 @@ pub struct RailPoint {
     pub next: usize,
     /// Shape functions for `[w_node, theta_node, w_next, theta_next]`.
     pub shape: [f64; 4],
+    /// The track DOFs of `[w_node, theta_node, w_next, theta_next]`.
+    pub dofs: [usize; 4],
 }
 
 impl RailPoint {
-    /// The four rail DOF indices of the element (rail DOFs come first: `2 node + {0, 1}`).
+    /// The four rail DOF indices of the element.
     pub fn dofs(&self) -> [usize; 4] {
-        [2 * self.node, 2 * self.node + 1, 2 * self.next, 2 * self.next + 1]
+        self.dofs
     }
 
     /// Rail deflection at the point.
@@ -69,6 +72,9 @@ pub struct TrackModel {
     pub period_elements: usize,
     /// The first layer of discrete masses, if any (ballasted track: sleepers and ballast).
     pub mass_probe: Option<MassProbe>,
+    /// The free DOFs `[w, theta]` of every rail node. All free DOFs are numbered along the ring
+    /// (by position, then layer), so that the track matrices are a band.
+    pub rail_dofs: Vec<[usize; 2]>,
 }
 
 /// Full (unconstrained) DOF numbering: beam layers first, each `2 * elements` DOFs, node-major;
@@ -154,11 +160,36 @@ impl TrackModel {
         if !periodic || n % period != 0 {
             period = n;
         }
+        // Free DOFs numbered along the ring, by (position, layer, DOF within the node): the track
+        // matrices are then a band, closed by the DOFs numbered last, which couple to both ends
+        // (see solver/envelope.rs). The numbering starts at node 1 and ends with node 0, which
+        // holds the first pile (one DOF fewer to close the ring); a mass sorts a quarter element
+        // before the node at its position.
+        let mut keyed: Vec<(f64, usize, usize, usize)> = Vec::with_capacity(total);
+        for (l, layer) in d.layers.iter().enumerate() {
+            let b = numbering.base[l];
+            match layer {
+                Layer::Beam { .. } => {
+                    for i in 0..2 * n {
+                        keyed.push((((i / 2) as f64 - 0.5) * le, l, i % 2, b + i));
+                    }
+                }
+                Layer::Masses { spacing_m, offset_m, .. } => {
+                    for k in 0..count_on_ring(ring, *spacing_m, "track.layers")? {
+                        keyed.push((offset_m + k as f64 * spacing_m - 0.75 * le, l, 0, b + k));
+                    }
+                }
+            }
+        }
+        for k in &mut keyed {
+            k.0 = k.0.rem_euclid(ring);
+        }
+        keyed.sort_by(|a, b| a.0.total_cmp(&b.0).then((a.1, a.2).cmp(&(b.1, b.2))));
         let mut free = vec![usize::MAX; total];
         let mut ndof = 0;
-        for (i, c) in constrained.iter().enumerate() {
-            if !c {
-                free[i] = ndof;
+        for k in &keyed {
+            if !constrained[k.3] {
+                free[k.3] = ndof;
                 ndof += 1;
             }
         }
@@ -278,7 +309,15 @@ impl TrackModel {
         let mut all = layer_entries;
         all.extend(entries);
         let matrices = TrackMatrices::from_entries(ndof, all);
-        Ok(TrackModel { description: d.clone(), ndof, matrices, period_elements: period, mass_probe: probe })
+
+        let rail_dofs = (0..n).map(|i| [free[2 * i], free[2 * i + 1]]).collect();
+        Ok(TrackModel { description: d.clone(), ndof, matrices, period_elements: period, mass_probe: probe, rail_dofs })
+    }
+
+    /// Factors `weights[0] M + weights[1] C + weights[2] K` (in ring order: the DOF order).
+    pub fn factor(&self, weights: [f64; 3]) -> Result<EnvelopeCholesky> {
+        let order: Vec<usize> = (0..self.ndof).collect();
+        EnvelopeCholesky::new(&self.matrices, weights, &order)
     }
 
     /// Number of rail nodes (= elements).
@@ -294,7 +333,9 @@ impl TrackModel {
         let s = xr / le;
         let node = (s.floor() as usize).min(n - 1);
         let xi = (s - node as f64).clamp(0.0, 1.0);
-        RailPoint { node, next: (node + 1) % n, shape: beam::shape_functions(xi, le) }
+        let next = (node + 1) % n;
+        let ([a, b], [c, d]) = (self.rail_dofs[node], self.rail_dofs[next]);
+        RailPoint { node, next, shape: beam::shape_functions(xi, le), dofs: [a, b, c, d] }
     }
 }
 

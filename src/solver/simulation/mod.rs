@@ -5,10 +5,10 @@ use nalgebra::{DMatrix, DVector};
 mod persist;
 
 use super::dense;
+use super::envelope::EnvelopeCholesky;
 use super::hht::Hht;
 use super::inputs::LeadingProfile;
 use super::periodic::PeriodicCompliance;
-use super::sparse::SparseCholesky;
 use super::statics::{solve_static, StaticState};
 use crate::contact::{ContactLaw, ContactLawKind};
 use crate::error::{check_range, Error, Result};
@@ -21,7 +21,7 @@ use crate::track::RailPoint;
 struct StepOperator {
     hht: Hht,
     /// Effective track matrix factor and rail compliance (None: rigid track).
-    track: Option<(SparseCholesky, PeriodicCompliance)>,
+    track: Option<(EnvelopeCholesky, PeriodicCompliance)>,
     /// Inverse of the vehicle's effective matrix (small, dense).
     vehicle_inverse: DMatrix<f64>,
 }
@@ -32,8 +32,8 @@ impl StepOperator {
         let w = hht.effective_weights();
         let track = match &model.track {
             Some(t) => {
-                let mut factor = SparseCholesky::new(&t.matrices.combination(w))?;
-                let compliance = PeriodicCompliance::new(&mut factor, t.nodes(), t.period_elements);
+                let mut factor = t.factor(w)?;
+                let compliance = PeriodicCompliance::new(&mut factor, &t.rail_dofs, t.period_elements);
                 Some((factor, compliance))
             }
             None => None,
@@ -582,9 +582,9 @@ impl Simulation {
 }
 
 /// The factored static stiffness of the track (None for a rigid rail).
-fn static_factor(model: &Model) -> Result<Option<SparseCholesky>> {
+fn static_factor(model: &Model) -> Result<Option<EnvelopeCholesky>> {
     match &model.track {
-        Some(t) => Ok(Some(SparseCholesky::new(&t.matrices.combination([0.0, 0.0, 1.0]))?)),
+        Some(t) => Ok(Some(t.factor([0.0, 0.0, 1.0])?)),
         None => Ok(None),
     }
 }
@@ -592,7 +592,7 @@ fn static_factor(model: &Model) -> Result<Option<SparseCholesky>> {
 fn rail_point(model: &Model, x: f64) -> RailPoint {
     match &model.track {
         Some(t) => t.rail_point(x),
-        None => RailPoint { node: 0, next: 0, shape: [0.0; 4] },
+        None => RailPoint { node: 0, next: 0, shape: [0.0; 4], dofs: [0; 4] },
     }
 }
 

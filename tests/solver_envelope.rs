@@ -1,0 +1,67 @@
+//! The envelope Cholesky factor of the track (solver/envelope.rs) against faer's general sparse
+//! Cholesky on the four tracks of the paper, static and effective matrices: the same solutions,
+//! and the band structure the ring numbering is meant to give (a narrow band, closed by the few
+//! DOFs of node 0).
+
+use darts::solver::hht::Hht;
+use darts::solver::sparse::SparseCholesky;
+use darts::track::{TrackKind, TrackModel};
+
+fn track(kind: TrackKind) -> TrackModel {
+    let mut s = darts::Scenario::default();
+    s.track.kind = kind;
+    TrackModel::assemble(&s.track.description().unwrap().unwrap()).unwrap()
+}
+
+#[test]
+fn envelope_solves_equal_faer_solves_on_every_paper_track() {
+    // band width and full rows: rail (w, theta) per node; + a sleeper every 4th node; + the slab
+    // (w, theta) per node, without w at the piles (node 0 has a pile)
+    let expected = [
+        (TrackKind::Ballasted, (4, 2)),
+        (TrackKind::ErsRigid, (3, 2)),
+        (TrackKind::ErsPiles3m, (7, 3)),
+        (TrackKind::ErsPiles6m, (7, 3)),
+    ];
+    for (kind, structure) in expected {
+        let t = track(kind);
+        for weights in [[0.0, 0.0, 1.0], Hht::new(0.0015, -0.1).effective_weights()] {
+            let mut envelope = t.factor(weights).unwrap();
+            assert_eq!(envelope.band_width_and_full_rows(), structure, "{}", kind.name());
+            let mut reference = SparseCholesky::new(&t.matrices.combination(weights)).unwrap();
+            // a load all round the ring, and a point load at the ring's seam
+            let spread: Vec<f64> = (0..t.ndof).map(|i| ((i * 7919) % 101) as f64 - 50.0).collect();
+            let mut seam = vec![0.0; t.ndof];
+            seam[t.rail_dofs[0][0]] = 1.0;
+            seam[t.rail_dofs[t.nodes() - 1][1]] = -0.3;
+            for b in [spread, seam] {
+                let (mut x, mut x_ref) = (b.clone(), b.clone());
+                envelope.solve_in_place(&mut x);
+                reference.solve_in_place(&mut x_ref);
+                let scale = x_ref.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+                let worst = x.iter().zip(&x_ref).fold(0.0f64, |m, (p, q)| m.max((p - q).abs()));
+                eprintln!(
+                    "{:<13} weights {weights:?}: envelope vs faer, largest difference {:.1e} of the largest value",
+                    kind.name(),
+                    worst / scale
+                );
+                assert!(scale > 0.0 && worst <= 1e-11 * scale, "{}: {worst} vs {scale}", kind.name());
+            }
+        }
+    }
+}
+
+#[test]
+fn rail_dofs_are_numbered_along_the_ring() {
+    for kind in TrackKind::PAPER {
+        let t = track(kind);
+        // node 1 first, node 0 last
+        assert_eq!(t.rail_dofs[1][0], 0, "{}", kind.name());
+        for node in 1..t.nodes() - 1 {
+            let [w, theta] = t.rail_dofs[node];
+            assert_eq!(theta, w + 1);
+            assert!(t.rail_dofs[node + 1][0] > theta, "{} node {node}", kind.name());
+        }
+        assert!(t.rail_dofs[0][1] >= t.ndof - 3, "{}", kind.name());
+    }
+}
