@@ -18,6 +18,9 @@ pub(crate) struct StudyArgs {
     /// Leave out the second reading of the ballast support length (sleeper spacing).
     #[arg(long)]
     one_ballast_reading: bool,
+    /// Leave out the investigation runs (the sweeps that explain the findings).
+    #[arg(long)]
+    no_investigation: bool,
 }
 
 pub(crate) fn run(args: &StudyArgs) -> Result<()> {
@@ -26,23 +29,49 @@ pub(crate) fn run(args: &StudyArgs) -> Result<()> {
         Some(g) => grid::grid_cases(g)?,
         None => paper_cases(!args.one_ballast_reading),
     };
-    let n = cases.len();
+    // the paper's 72 runs first, timed on their own; then the second ballast reading
+    let (first, second): (Vec<_>, Vec<_>) = cases.into_iter().partition(|c| c.track != "ballasted-spacing");
+    let n = first.len();
     let start = Instant::now();
-    let outcomes = run_cases(cases, true)?;
+    let mut outcomes = run_cases(first, true)?;
     let wall = start.elapsed().as_secs_f64();
+    let m = second.len();
+    let start = Instant::now();
+    outcomes.extend(run_cases(second, true)?);
+    let second_reading_s = start.elapsed().as_secs_f64();
     let csv = args.out.join("study.csv");
     write_csv(&csv, &outcomes)?;
     println!("{n} runs in {wall:.2} s on {} threads: {}", rayon::current_num_threads(), csv.display());
+    if m > 0 {
+        println!("{m} runs with the second ballast reading in {second_reading_s:.2} s");
+    }
     if args.grid.is_none() {
-        let files = figures::write_figures(&args.out, &outcomes)?;
+        let mut investigation = Vec::new();
+        let mut investigation_s = 0.0;
+        if !args.no_investigation {
+            let cases = crate::study::investigation::cases();
+            let k = cases.len();
+            let start = Instant::now();
+            investigation = run_cases(cases, true)?;
+            investigation_s = start.elapsed().as_secs_f64();
+            let path = args.out.join("investigation.csv");
+            write_csv(&path, &investigation)?;
+            println!("{k} investigation runs in {investigation_s:.2} s: {}", path.display());
+        }
+        let mut files = figures::write_figures(&args.out, &outcomes)?;
+        if !investigation.is_empty() {
+            files.push(figures::write_investigation_figure(&args.out, &investigation)?);
+        }
         let names: Vec<String> =
             files.iter().filter_map(|f| f.file_name().map(|n| n.to_string_lossy().into_owned())).collect();
-        let text = report::markdown(&outcomes, &names, wall, rayon::current_num_threads());
+        let timing =
+            report::Timing { paper_s: wall, second_reading_s, investigation_s, cores: rayon::current_num_threads() };
+        let text = report::markdown(&outcomes, &investigation, &names, &timing);
         let path = args.out.join("paper-reproduction.md");
         std::fs::write(&path, &text).map_err(|e| Error::io(&path, e))?;
         for f in report::findings(&outcomes) {
-            for (law, _, holds) in f.results {
-                println!("{:<8} {} {}", law.name(), if holds { "holds     " } else { "NOT HOLDS " }, f.title);
+            for (law, _, verdict) in f.results {
+                println!("{:<8} {:<14} {}", law.name(), verdict.text(), f.title);
             }
         }
         println!("report: {}", path.display());

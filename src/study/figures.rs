@@ -164,3 +164,44 @@ pub fn write_figures(dir: &Path, o: &[Outcome]) -> Result<Vec<PathBuf>> {
     files.push(path);
     Ok(files)
 }
+
+/// The investigation's sweeps over speed (linear law): the contact force factor and the rail
+/// deflection at L 3 m on every track, and the car body acceleration at L 12.5 m on the rigid ERS.
+pub fn write_investigation_figure(dir: &Path, o: &[Outcome]) -> Result<PathBuf> {
+    use super::investigation::SHORT_WAVE_TRACKS;
+    use super::investigation::{curve, force_factor, sweep};
+    let split = |c: Vec<(f64, f64)>| -> (Vec<f64>, Vec<f64>) { c.into_iter().unzip() };
+    let factors: Vec<(Vec<f64>, Vec<f64>)> =
+        SHORT_WAVE_TRACKS.iter().map(|t| split(curve(o, sweep::SHORT_WAVE_SPEED, t, force_factor))).collect();
+    let deflections: Vec<(Vec<f64>, Vec<f64>)> = SHORT_WAVE_TRACKS
+        .iter()
+        .map(|t| split(curve(o, sweep::SHORT_WAVE_SPEED, t, |r| r.max_rail_deflection_m * 1e3)))
+        .collect();
+    let body = split(curve(o, sweep::LONG_WAVE_SPEED, "ers-rigid", |r| r.vehicle3_front_max_acceleration_m_s2));
+    fn lines(data: &[(Vec<f64>, Vec<f64>)]) -> Vec<Series<'_>> {
+        SHORT_WAVE_TRACKS.iter().zip(data).map(|(t, (x, y))| Series { label: (*t).into(), x, y }).collect()
+    }
+    let panels = [
+        Panel {
+            title: "L 3 m, A 1.5 mm: maximum contact force / static (paper at 90 m/s: 2 or 3)".into(),
+            x_label: "speed [m/s]".into(),
+            y_label: "max contact force / static [-]".into(),
+            series: lines(&factors),
+        },
+        Panel {
+            title: "L 3 m, A 1.5 mm: maximum rail deflection".into(),
+            x_label: "speed [m/s]".into(),
+            y_label: "rail deflection [mm]".into(),
+            series: lines(&deflections),
+        },
+        Panel {
+            title: "ERS on a rigid slab, L 12.5 m, A 3 mm: maximum acceleration at the front of vehicle 3".into(),
+            x_label: "speed [m/s]".into(),
+            y_label: "acceleration [m/s2]".into(),
+            series: vec![Series { label: "ers-rigid".into(), x: &body.0, y: &body.1 }],
+        },
+    ];
+    let path = dir.join("investigation_speed.png");
+    plot_panels(&path, "Investigation: the paper's cases over speed, linear contact", &panels)?;
+    Ok(path)
+}

@@ -1,8 +1,10 @@
 //! Parameter studies: the paper's grid (MODEL.md, "What the paper found") and any grid of
 //! scenario overrides, run in parallel, written as CSV, figures and a report.
 
+pub mod explain;
 pub mod figures;
 pub mod grid;
+pub mod investigation;
 pub mod report;
 
 use std::path::Path;

@@ -7,16 +7,52 @@ use super::figures::{find, tracks};
 use super::{Outcome, Row, LAWS, SHAPES, SPEEDS};
 use crate::contact::ContactLawKind;
 
+/// Whether a finding holds in this model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Verdict {
+    Holds,
+    /// Some of the finding's claims hold (the numbers say which).
+    Partly,
+    Fails,
+}
+
+impl Verdict {
+    /// From the claims of a finding: all, some or none hold.
+    pub fn of(claims: &[bool]) -> Verdict {
+        match claims.iter().filter(|&&c| c).count() {
+            n if n == claims.len() => Verdict::Holds,
+            0 => Verdict::Fails,
+            _ => Verdict::Partly,
+        }
+    }
+
+    pub fn text(self) -> &'static str {
+        match self {
+            Verdict::Holds => "holds",
+            Verdict::Partly => "holds in part",
+            Verdict::Fails => "does not hold",
+        }
+    }
+}
+
 /// A finding checked against the study.
 pub struct Finding {
     pub title: &'static str,
     pub paper: &'static str,
     /// Per contact law: the numbers (markdown) and whether the finding holds.
-    pub results: Vec<(ContactLawKind, String, bool)>,
+    pub results: Vec<(ContactLawKind, String, Verdict)>,
 }
 
 fn get(o: &[Outcome], track: &str, law: ContactLawKind, l: f64, v: f64) -> Option<Row> {
     find(o, track, law, l, v).map(|x| x.row.clone())
+}
+
+fn yes(b: bool) -> &'static str {
+    if b {
+        "yes"
+    } else {
+        "no"
+    }
 }
 
 fn ratio_list(values: &[(String, f64)]) -> String {
@@ -28,7 +64,7 @@ pub fn findings(o: &[Outcome]) -> Vec<Finding> {
     let mut out = Vec::new();
     let laws: Vec<ContactLawKind> =
         LAWS.into_iter().filter(|l| o.iter().any(|x| x.case.scenario.contact.law == *l)).collect();
-    let per_law = |f: &dyn Fn(ContactLawKind) -> Option<(String, bool)>| -> Vec<(ContactLawKind, String, bool)> {
+    let per_law = |f: &dyn Fn(ContactLawKind) -> Option<(String, Verdict)>| -> Vec<(ContactLawKind, String, Verdict)> {
         laws.iter().filter_map(|&l| f(l).map(|(s, h)| (l, s, h))).collect()
     };
 
@@ -40,13 +76,18 @@ pub fn findings(o: &[Outcome]) -> Vec<Finding> {
             let r: Vec<Row> = SPEEDS.iter().map(|&v| get(o, "ers-rigid", law, 12.5, v)).collect::<Option<_>>()?;
             let a: Vec<f64> = r.iter().map(|x| x.vehicle3_front_max_acceleration_m_s2).collect();
             let d: Vec<f64> = r.iter().map(|x| x.wheel8_max_rail_deflection_m * 1e3).collect();
-            let holds = a[0] < a[1] && a[1] < a[2] && (a[2] - a[1]) > (a[1] - a[0]) && d[0] < d[1] && d[1] < d[2];
+            // the paper's text: a sharp rise from 60 to 90 m/s (at least double), the deflection
+            // likewise; MODEL.md's reading of its conclusion: a rise with speed from 30 m/s on
+            let sharp = a[2] > 2.0 * a[1] && d[2] > d[1];
+            let rising = a[0] < a[1] && d[0] < d[1];
             Some((
                 format!(
-                    "front of vehicle 3, max |a| at 30/60/90 m/s: {:.3} / {:.3} / {:.3} m/s2; wheel 8 max rail deflection: {:.3} / {:.3} / {:.3} mm",
-                    a[0], a[1], a[2], d[0], d[1], d[2]
+                    "front of vehicle 3, max |a| at 30/60/90 m/s: {:.3} / {:.3} / {:.3} m/s2 (60 to 90 m/s: x {:.2}); \
+                     wheel 8 max rail deflection: {:.3} / {:.3} / {:.3} mm; sharp rise from 60 to 90 m/s: {}; \
+                     rise from 30 to 60 m/s: {}",
+                    a[0], a[1], a[2], a[2] / a[1], d[0], d[1], d[2], yes(sharp), yes(rising)
                 ),
-                holds,
+                if sharp { Verdict::of(&[sharp, rising]) } else { Verdict::Fails },
             ))
         }),
     });
@@ -66,7 +107,7 @@ pub fn findings(o: &[Outcome]) -> Vec<Finding> {
                     100.0 * (k - 1.0),
                     r.max_contact_force_n / 1e3
                 ),
-                (1.2..=1.4).contains(&k),
+                Verdict::of(&[(1.2..=1.4).contains(&k)]),
             ))
         }),
     });
@@ -77,7 +118,7 @@ pub fn findings(o: &[Outcome]) -> Vec<Finding> {
         paper: "Continuously supported ERS showed a factor of 2 between static and maximum dynamic contact force, the ballasted track and ERS on 6 m piles a factor of 3 (Fig. 11).",
         results: per_law(&|law| {
             let mut text = Vec::new();
-            let mut holds = true;
+            let (mut two, mut three) = (Vec::new(), Vec::new());
             for t in tracks(o) {
                 let mut best = (0.0, 0.0, 0.0);
                 for (l, _) in SHAPES {
@@ -93,13 +134,18 @@ pub fn findings(o: &[Outcome]) -> Vec<Finding> {
                 let k = best.0 / st;
                 let target = if t == "ers-rigid" || t == "ers-piles-3m" { 2.0 } else { 3.0 };
                 let ok = best.1 == 3.0 && best.2 == 90.0 && (k / target - 1.0).abs() <= 0.25;
-                if t != "ballasted-spacing" {
-                    holds &= ok;
+                match t.as_str() {
+                    "ers-rigid" | "ers-piles-3m" => two.push(ok),
+                    "ballasted-spacing" => {}
+                    _ => three.push(ok),
                 }
                 let lost = get(o, &t, law, 3.0, 90.0).map_or(0, |r| r.contact_loss_steps);
-                text.push((format!("{t} (max at L {} m, {} m/s, {lost} steps with a wheel off; paper ~{target})", best.1, best.2), k));
+                let off = if law == ContactLawKind::Linear { "window steps with a force below zero" } else { "window steps with a wheel off" };
+                text.push((format!("{t} (max at L {} m, {} m/s, {lost} {off}; paper ~{target})", best.1, best.2), k));
             }
-            Some((format!("max contact force / static: {}", ratio_list(&text)), holds))
+            // the 2 x tracks and the 3 x tracks are the finding's two claims
+            let claims = [two.iter().all(|&x| x), three.iter().all(|&x| x)];
+            Some((format!("max contact force / static: {}", ratio_list(&text)), Verdict::of(&claims)))
         }),
     });
 
@@ -126,7 +172,7 @@ pub fn findings(o: &[Outcome]) -> Vec<Finding> {
                     spread(&d),
                     spread(&force)
                 ),
-                holds,
+                Verdict::of(&[holds]),
             ))
         }),
     });
@@ -141,46 +187,89 @@ pub fn findings(o: &[Outcome]) -> Vec<Finding> {
             let amp = r[0].max_rail_deflection_m / r[0].static_rail_deflection_m;
             let f_ratio = r[0].max_contact_force_n / r[1].max_contact_force_n.max(r[2].max_contact_force_n);
             let largest_defl = r[0].max_rail_deflection_m > r[1].max_rail_deflection_m && r[0].max_rail_deflection_m > r[2].max_rail_deflection_m;
-            let holds = a[0] < a[1].max(a[2]) && largest_defl && (amp / 3.0 - 1.0).abs() <= 0.25 && (f_ratio / 2.0 - 1.0).abs() <= 0.25;
+            let claims = [
+                a[2] > a[1] && a[1] > a[0],
+                largest_defl && (amp / 3.0 - 1.0).abs() <= 0.25,
+                (f_ratio / 2.0 - 1.0).abs() <= 0.25,
+            ];
             Some((
                 format!(
-                    "max car body acceleration L 3 / 12.5 / 50 m: {:.3} / {:.3} / {:.3} m/s2; rail deflection at L 3 m {:.2} x static; contact force at L 3 m {:.2} x the larger of the other two",
-                    a[0], a[1], a[2], amp, f_ratio
+                    "max car body acceleration L 3 / 12.5 / 50 m: {:.3} / {:.3} / {:.3} m/s2 (long waves most: {}); \
+                     rail deflection at L 3 m {:.2} x static (largest of the shapes and ~3 x: {}); contact force at \
+                     L 3 m {:.2} x the larger of the other two (~2 x: {})",
+                    a[0], a[1], a[2], yes(claims[0]), amp, yes(claims[1]), f_ratio, yes(claims[2])
                 ),
-                holds,
+                Verdict::of(&claims),
             ))
         }),
     });
     out
 }
 
-/// The markdown report; `figures` are file names relative to the report.
-pub fn markdown(o: &[Outcome], figures: &[String], wall_time_s: f64, cores: usize) -> String {
+/// Wall times of a study (s) and the cores it ran on.
+pub struct Timing {
+    /// The paper's 72 runs.
+    pub paper_s: f64,
+    pub second_reading_s: f64,
+    pub investigation_s: f64,
+    pub cores: usize,
+}
+
+/// The markdown report on the paper's runs `o` and the investigation runs `inv` (may be empty);
+/// `figures` are file names relative to the report.
+pub fn markdown(o: &[Outcome], inv: &[Outcome], figures: &[String], timing: &Timing) -> String {
     let mut m = String::new();
     let _ = writeln!(m, "# DARTS: reproduction of the paper's study\n");
+    let paper_runs = o.iter().filter(|x| x.case.track != "ballasted-spacing").count();
+    let second_reading = o.iter().any(|x| x.case.track == "ballasted-spacing");
     let _ = writeln!(
         m,
         "Made by `darts study --out docs`: the paper's grid (4 tracks x 3 irregularity shapes x 3 speeds) under both \
-         contact laws of MODEL.md, plus the ballasted track with the other reading of the ballast support length \
-         (`ballasted-spacing`: ballast over the sleeper spacing, 1.08e8 N/m per sleeper, instead of the sleeper \
-         width, 2.7e7 N/m): {} runs in {wall_time_s:.1} s wall time on {cores} cores. Maxima are over the last 0.6 s \
-         of each run (1.8 .. 2.4 s; 5.4 .. 6 s for L = 50 m, run for 6 s). All parameters are MODEL.md's defaults; \
-         the time step is the paper's 1.5 ms, refined to 0.75 ms for L = 3 m at 60 and 90 m/s (40 steps per \
-         wavelength, `solver.steps_per_wavelength`), where 1.5 ms is not converged.\n",
-        o.len()
+         contact laws of MODEL.md, {paper_runs} runs in {:.1} s wall time on {} cores (target: under 10 s){}{}. \
+         Maxima are over the last 0.6 s of each run (1.8 .. 2.4 s; 5.4 .. 6 s for L = 50 m, run for 6 s).\n",
+        timing.paper_s,
+        timing.cores,
+        if second_reading {
+            format!(
+                "; then the ballasted track with the other reading of the ballast support length \
+                 (`ballasted-spacing`: ballast over the sleeper spacing, 1.08e8 N/m per sleeper, instead of the \
+                 sleeper width, 2.7e7 N/m), {} runs in {:.1} s",
+                o.len() - paper_runs,
+                timing.second_reading_s
+            )
+        } else {
+            String::new()
+        },
+        if inv.is_empty() {
+            String::new()
+        } else {
+            format!("; then {} investigation runs (below, \"Why\") in {:.1} s", inv.len(), timing.investigation_s)
+        }
     );
-    for f in findings(o) {
+    let _ = writeln!(m, "## Parameters\n");
+    let _ = writeln!(
+        m,
+        "The paper's runs use MODEL.md's defaults for every parameter. What differs is numerical or a named reading:\n\n\
+         - `solver.steps_per_wavelength = 40` (default) refines the paper's 1.5 ms step to 0.75 ms for L = 3 m at 60 \
+         and 90 m/s, where 1.5 ms is 1.6 % off the converged contact force (README, convergence); HHT-alpha with \
+         alpha = -0.1 stands for the paper's time-space elements (MODEL.md, numerics).\n\
+         - `ballasted-spacing` sets `track.ballasted.ballast_support_length = \"sleeper-spacing\"`, MODEL.md's \
+         alternative reading of the ballast stiffness.\n\
+         - The investigation runs use the linear law and vary one thing each: `run.speed_m_s` (L 3 m: 60 .. 100 m/s \
+         on every track; L 12.5 m: 30 .. 90 m/s on the rigid ERS), `track.ballasted.sleeper_width_m` as the length \
+         the ballast acts over (0.15 .. 0.6 m), `track.slab.pile_stiffness_N_m` (1e8 .. 1e10 N/m instead of rigid \
+         piles) and `track.ers.fill_damping_Ns_m2` (x 1, 3, 10) on the 6 m piles at 90 m/s. None is tuned to the \
+         paper; each shows how much a finding depends on it.\n"
+    );
+    for (i, f) in findings(o).into_iter().enumerate() {
         let _ = writeln!(m, "## {}\n\n*Paper:* {}\n", f.title, f.paper);
-        for (law, text, holds) in &f.results {
-            let _ = writeln!(
-                m,
-                "- **{}** contact: {} — **{}**",
-                law.name(),
-                text,
-                if *holds { "holds" } else { "does not hold" }
-            );
+        for (law, text, verdict) in &f.results {
+            let _ = writeln!(m, "- **{}** contact: {} — **{}**", law.name(), text, verdict.text());
         }
         m.push('\n');
+        if let Some(why) = super::explain::why(i + 1, o, inv) {
+            let _ = writeln!(m, "*Why.* {why}\n");
+        }
     }
     let _ = writeln!(m, "## Reading the results\n");
     let _ = writeln!(m, "{}", reading(o));
@@ -235,13 +324,56 @@ fn reading(o: &[Outcome]) -> String {
             rank(spacing.max_rail_deflection_m),
         );
     }
-    if let Some(r) = get(o, "ers-rigid", ContactLawKind::Linear, 50.0, 90.0) {
-        let _ = writeln!(
-            m,
-            "- L 50 m at 90 m/s excites the car bodies at 1.8 Hz, near their bounce and pitch modes, with the \
-             paper's light secondary damping (4 kNs/m per bogie): maximum car body acceleration {:.2} m/s2.\n",
-            r.max_carbody_acceleration_m_s2
-        );
-    }
     m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::study::{paper_scenario, Case};
+    use crate::track::TrackKind;
+
+    fn outcome(speed: f64, acceleration: f64, deflection_mm: f64) -> Outcome {
+        let scenario = paper_scenario(TrackKind::ErsRigid, ContactLawKind::Linear, (12.5, 0.003), speed);
+        let row = Row {
+            static_contact_force_n: 83e3,
+            max_contact_force_n: 100e3,
+            min_contact_force_n: 60e3,
+            max_rail_deflection_m: deflection_mm * 1e-3,
+            static_rail_deflection_m: 1e-3,
+            max_carbody_acceleration_m_s2: acceleration,
+            wheel8_max_contact_force_n: 100e3,
+            wheel8_max_rail_deflection_m: deflection_mm * 1e-3,
+            vehicle3_front_max_acceleration_m_s2: acceleration,
+            contact_loss_steps: 0,
+            window_s: [1.8, 2.4],
+        };
+        Outcome {
+            case: Case { track: "ers-rigid".into(), scenario, labels: Vec::new(), keep_history: false },
+            row,
+            history: None,
+        }
+    }
+
+    fn finding_1(a: [f64; 3], d: [f64; 3]) -> Verdict {
+        let o: Vec<Outcome> = SPEEDS.iter().zip(a.iter().zip(d)).map(|(&v, (&a, d))| outcome(v, a, d)).collect();
+        let f = findings(&o).into_iter().next().expect("finding 1");
+        assert_eq!(f.results.len(), 1, "one contact law in the outcomes");
+        f.results[0].2
+    }
+
+    #[test]
+    fn finding_1_needs_the_sharp_rise_and_says_in_part_without_the_rise_from_30() {
+        assert_eq!(finding_1([0.3, 0.4, 1.6], [1.0, 1.04, 1.24]), Verdict::Holds);
+        assert_eq!(finding_1([0.46, 0.44, 1.6], [1.0, 1.04, 1.24]), Verdict::Partly);
+        assert_eq!(finding_1([0.3, 0.4, 0.7], [1.0, 1.04, 1.24]), Verdict::Fails);
+        assert_eq!(finding_1([0.3, 0.4, 1.6], [1.0, 1.04, 1.01]), Verdict::Fails);
+    }
+
+    #[test]
+    fn verdicts_count_the_claims() {
+        assert_eq!(Verdict::of(&[true, true]), Verdict::Holds);
+        assert_eq!(Verdict::of(&[true, false, true]), Verdict::Partly);
+        assert_eq!(Verdict::of(&[false]), Verdict::Fails);
+    }
 }
