@@ -130,7 +130,8 @@ pub fn why(index: usize, paper: &[Outcome], o: &[Outcome]) -> Option<String> {
                 "With the linear law (the paper's likely reading) the factors at L 3 m, 90 m/s come from \
                  resonances near the excitation frequency v / L = 30 Hz, so they hinge on the reconstructed \
                  values that place and damp the resonances.\n\n\
-                 - *Ballasted track.* The wheel on the track's point stiffness resonates near 30 Hz: over speed \
+                 - *Ballasted track.* The wheels on this track resonate near 30 Hz (wheel, rail and sleepers on the \
+                 soft ballast of the sleeper-width reading): over speed \
                  (max / static) {}; the peak is at {v_peak} m/s ({:.1} Hz, {k_peak:.2} x). At exactly 90 m/s the \
                  factor therefore depends on where the peak lies, and the ballast support length (a reading of \
                  the paper, MODEL.md) moves it. Ballast acting over (factor, max rail deflection): {}. The paper's \
