@@ -1,4 +1,4 @@
-//! Check 6: Convergence of the defaults (dt 1.5 ms, refined to 40 steps per shortest wavelength,
+//! Check 6: Convergence of the defaults (dt 1.5 ms, refined to 30 steps per shortest wavelength,
 //! HHT alpha -0.1): a step four times smaller than the one used changes the maximum contact force
 //! (all wheels, t = 1.8 .. 2.4 s) by less than 1 %, and on a smooth rail at 90 m/s every contact
 //! force stays within 1 % of its static value.
@@ -63,7 +63,7 @@ fn headline_case_converges_in_the_time_step() {
 }
 
 /// The short wave at 90 m/s, L 3 m, A 1.5 mm, with the linear contact law (the paper's likely
-/// reading): the default step is refined to 0.75 ms (40 steps per wavelength); the paper's 1.5 ms
+/// reading): the default step is refined to 0.75 ms (at least 30 steps per wavelength); the paper's 1.5 ms
 /// would be 1.6 % off here (182.2 against 179.2 kN).
 #[test]
 fn short_wave_case_converges_in_the_time_step() {
@@ -72,6 +72,24 @@ fn short_wave_case_converges_in_the_time_step() {
     s.contact.law = darts::contact::ContactLawKind::Linear;
     assert!((s.effective_time_step_s() - 0.00075).abs() < 1e-15);
     check_time_step_convergence("short wave, linear law (L 3 m, A 1.5 mm, 90 m/s)", &s);
+}
+
+/// The short wave at 60 m/s keeps the paper's 1.5 ms (33 steps per wavelength), on the rigid ERS and
+/// on the 6 m piles (the largest error of the four tracks and two laws there: 0.77 %, Hertz).
+#[test]
+fn short_wave_at_60_m_s_converges_at_the_papers_step() {
+    for (kind, law) in [
+        (TrackKind::ErsRigid, darts::contact::ContactLawKind::Linear),
+        (TrackKind::ErsPiles6m, darts::contact::ContactLawKind::Hertz),
+    ] {
+        let mut s = Scenario::default();
+        s.track.kind = kind;
+        s.contact.law = law;
+        s.run.speed_m_s = 60.0;
+        s.irregularity = cosine(1.5e-3, 3.0);
+        assert!((s.effective_time_step_s() - 0.0015).abs() < 1e-15);
+        check_time_step_convergence(&format!("short wave at 60 m/s, {} law, {}", law.name(), kind.name()), &s);
+    }
 }
 
 /// The same short wave with the Hertz law: the wheels hop (out of contact about 60 % of the

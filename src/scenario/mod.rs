@@ -55,7 +55,7 @@ pub struct SolverConfig {
 
 impl Default for SolverConfig {
     fn default() -> Self {
-        Self { time_step_s: 0.0015, hht_alpha: -0.1, steps_per_wavelength: 40.0 }
+        Self { time_step_s: 0.0015, hht_alpha: -0.1, steps_per_wavelength: 30.0 }
     }
 }
 

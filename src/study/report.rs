@@ -250,8 +250,8 @@ pub fn markdown(o: &[Outcome], inv: &[Outcome], figures: &[String], timing: &Tim
     let _ = writeln!(
         m,
         "The paper's runs use MODEL.md's defaults for every parameter. What differs is numerical or a named reading:\n\n\
-         - `solver.steps_per_wavelength = 40` (default) refines the paper's 1.5 ms step to 0.75 ms for L = 3 m at 60 \
-         and 90 m/s, where 1.5 ms is 1.6 % off the converged contact force (README, convergence); HHT-alpha with \
+         - `solver.steps_per_wavelength = 30` (default) refines the paper's 1.5 ms step to 0.75 ms for L = 3 m at \
+         90 m/s, where 1.5 ms is 1.6 % off the converged contact force (README, convergence); HHT-alpha with \
          alpha = -0.1 stands for the paper's time-space elements (MODEL.md, numerics).\n\
          - `ballasted-spacing` sets `track.ballasted.ballast_support_length = \"sleeper-spacing\"`, MODEL.md's \
          alternative reading of the ballast stiffness.\n\
