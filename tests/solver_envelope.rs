@@ -65,3 +65,26 @@ fn rail_dofs_are_numbered_along_the_ring() {
         assert!(t.rail_dofs[0][1] >= t.ndof - 3, "{}", kind.name());
     }
 }
+
+/// The step's mass/damping product on the band (sparse.rs) equals the plain products by columns.
+#[test]
+fn band_product_equals_the_column_products_on_every_paper_track() {
+    for kind in TrackKind::PAPER {
+        let t = track(kind);
+        let n = t.ndof;
+        let xm: Vec<f64> = (0..n).map(|i| ((i * 31) % 17) as f64 - 8.0).collect();
+        let xc: Vec<f64> = (0..n).map(|i| ((i * 7) % 13) as f64 * 0.5 - 3.0).collect();
+        let p: Vec<f64> = (0..n).map(|i| (i % 5) as f64).collect();
+        let pairs: Vec<[f64; 2]> = xm.iter().zip(&xc).map(|(&a, &b)| [a, b]).collect();
+        let mut y = vec![0.0; n];
+        t.matrices.mul_mass_damping(&pairs, 0.25, &p, &mut y);
+        let (mut m, mut c) = (vec![0.0; n], vec![0.0; n]);
+        t.matrices.mul_one(0, &xm, &mut m);
+        t.matrices.mul_one(1, &xc, &mut c);
+        let scale = m.iter().chain(&c).fold(0.0f64, |s, v| s.max(v.abs()));
+        for i in 0..n {
+            let expect = m[i] + c[i] + 0.25 * p[i];
+            assert!((y[i] - expect).abs() <= 1e-12 * scale, "{} DOF {i}: {} vs {expect}", kind.name(), y[i]);
+        }
+    }
+}

@@ -5,9 +5,10 @@
 //! first. Row `i` of the factor `L` is nonzero only from its first coupled column `first[i]` to
 //! the diagonal (the envelope: `A = L L^T` makes no fill outside it), so every row is stored as
 //! one contiguous slice: a band of a few entries per row, and full rows for the few DOFs of the
-//! ring's last node. Both substitutions then run over contiguous memory without index arrays,
-//! which is what makes them fast (Bathe, *Finite Element Procedures*, sec. 8.2.3, "active
-//! column" storage; here by rows).
+//! ring's last node (node 0 is numbered last). Both substitutions then run over contiguous memory
+//! without index arrays, with the unknowns of the band window in registers, which is what makes
+//! them fast (Bathe, *Finite Element Procedures*, sec. 8.2.3, "active column" storage; here by
+//! rows).
 //!
 //! ```
 //! use darts::solver::envelope::EnvelopeCholesky;
@@ -211,19 +212,23 @@ impl EnvelopeCholesky {
         }
         let z = &mut self.work;
         // L z = b: z_i = b_i / L_ii - sum_j (L_ij / L_ii) z_j; band row i reads z[i - w .. i],
-        // which is work[i .. i + w]. The newest unknown z_(i-1) (the row's last entry) stays in
-        // a register: the next row does not wait for its store to be read back.
-        let mut newest = 0.0;
-        for (i, row) in self.band.chunks_exact(w).enumerate() {
-            let (before, at) = z.split_at_mut(w + i);
-            let (last, row) = row.split_last().expect("w > 0");
-            let mut acc = at[0];
-            for (l, zj) in row.iter().zip(&before[i..]) {
-                acc -= l * zj;
+        // which is work[i .. i + w]. With the width known at compile time the last w unknowns
+        // stay in registers; otherwise the newest does (the row's last entry).
+        if W > 0 {
+            forward_in_registers::<W>(&self.band, z);
+        } else {
+            let mut newest = 0.0;
+            for (i, row) in self.band.chunks_exact(w).enumerate() {
+                let (before, at) = z.split_at_mut(w + i);
+                let (last, row) = row.split_last().expect("w > 0");
+                let mut acc = at[0];
+                for (l, zj) in row.iter().zip(&before[i..]) {
+                    acc -= l * zj;
+                }
+                acc -= last * newest;
+                at[0] = acc;
+                newest = acc;
             }
-            acc -= last * newest;
-            at[0] = acc;
-            newest = acc;
         }
         let mut offset = 0;
         for i in self.band_rows..n {
@@ -243,18 +248,22 @@ impl EnvelopeCholesky {
                 *zj -= l * yi;
             }
         }
-        // Likewise the next unknown (the last entry each band row updates) stays in a register.
-        let mut next = z.last().copied().unwrap_or(0.0);
-        for (i, row) in self.band.chunks_exact(w).enumerate().rev() {
-            let (before, at) = z.split_at_mut(w + i);
-            let yi = if i + 1 == self.band_rows { at[0] } else { next };
-            at[0] = yi;
-            let (last, row) = row.split_last().expect("w > 0");
-            let (z_last, before) = before[i..].split_last_mut().expect("w > 0");
-            for (zj, l) in before.iter_mut().zip(row) {
-                *zj -= l * yi;
+        // Likewise the unknowns each band row updates (or, without a compile-time width, the next).
+        if W > 0 {
+            backward_in_registers::<W>(&self.band, z, self.band_rows);
+        } else {
+            let mut next = z.last().copied().unwrap_or(0.0);
+            for (i, row) in self.band.chunks_exact(w).enumerate().rev() {
+                let (before, at) = z.split_at_mut(w + i);
+                let yi = if i + 1 == self.band_rows { at[0] } else { next };
+                at[0] = yi;
+                let (last, row) = row.split_last().expect("w > 0");
+                let (z_last, before) = before[i..].split_last_mut().expect("w > 0");
+                for (zj, l) in before.iter_mut().zip(row) {
+                    *zj -= l * yi;
+                }
+                next = *z_last - last * yi;
             }
-            next = *z_last - last * yi;
         }
         for (zk, s) in z[w..].iter_mut().zip(&self.inv_diag) {
             *zk *= s;
@@ -262,6 +271,41 @@ impl EnvelopeCholesky {
         for (zk, &d) in z[w..].iter().zip(&self.order) {
             rhs[d] = *zk;
         }
+    }
+}
+
+/// Forward substitution of the band rows with the last `W` unknowns held in registers, so that
+/// no row reads back what the rows just before it stored (a wide load over recent narrow stores
+/// stalls until they reach the cache). `z` is `W` zeros, then the right-hand side.
+#[inline(always)]
+fn forward_in_registers<const W: usize>(band: &[f64], z: &mut [f64]) {
+    let mut window = [0.0f64; W]; // z[i - W .. i]
+    for (i, row) in band.chunks_exact(W).enumerate() {
+        let mut acc = z[W + i];
+        for t in 0..W {
+            acc -= row[t] * window[t];
+        }
+        z[W + i] = acc;
+        window = std::array::from_fn(|t| if t + 1 < W { window[t + 1] } else { acc });
+    }
+}
+
+/// Back substitution of the band rows (the full rows done), with the `W` unknowns that row `i`
+/// updates held in registers: one load and one store a row.
+#[inline(always)]
+fn backward_in_registers<const W: usize>(band: &[f64], z: &mut [f64], rows: usize) {
+    let Some(last) = rows.checked_sub(1) else { return };
+    let mut window: [f64; W] = std::array::from_fn(|t| z[last + t]); // y[i - W .. i] = work[i .. i + W]
+    let mut current = z[W + last];
+    for (i, row) in band.chunks_exact(W).enumerate().rev() {
+        z[W + i] = current;
+        for t in 0..W {
+            window[t] -= row[t] * current;
+        }
+        let next = window[W - 1];
+        let incoming = if i > 0 { z[i - 1] } else { 0.0 };
+        window = std::array::from_fn(|t| if t == 0 { incoming } else { window[t - 1] });
+        current = next;
     }
 }
 
