@@ -20,9 +20,12 @@ from fmuutil import (
 )
 
 
-def compare_with_csv(res, csv, pairs, stride_s=DT, rel=1e-12):
+def compare_with_csv(res, csv, pairs, stride_s=None, rel=1e-12):
     """Every output of `res` (fmpy result) at every output point against the CSV row of the same
-    time; the absolute floor is 1e-12 of the column's largest value (values that cross zero)."""
+    time (rows `stride_s` apart: by default the CSV's own time step); the absolute floor is 1e-12
+    of the column's largest value (values that cross zero)."""
+    if stride_s is None:
+        stride_s = csv["time_s"][1] - csv["time_s"][0]
     k = np.rint(res["time"] / stride_s).astype(int)
     assert_close(res["time"], csv["time_s"][k], 0, "time", floor=1e-9)
     for var, col in pairs:

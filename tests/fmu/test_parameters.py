@@ -70,7 +70,7 @@ def test_scenario_file_decides_the_parameters_the_master_leaves_alone(fmu_path, 
     path = SCENARIOS / "ballasted_60.toml"
     res = simulate_fmu(str(fmu_path), output_interval=DT, stop_time=1.2, start_values={"scenario": str(path)})
     assert res["position"][-1] == pytest.approx(X0 + 60.0 * 1.2, abs=1e-9)
-    compare_with_csv(res, darts_simulate(tmp_path / "b60.csv", path), output_pairs(), stride_s=DT / 2)
+    compare_with_csv(res, darts_simulate(tmp_path / "b60.csv", path), output_pairs())
     mixed = simulate_fmu(
         str(fmu_path),
         output_interval=DT,
