@@ -173,6 +173,20 @@ fn study_runs_a_grid_and_writes_the_csv() {
         assert!(header.contains(&col), "{col} in {header:?}");
     }
     assert!(lines[2].contains("ballasted"));
+    let png = std::fs::read(dir.join("grid.png")).unwrap();
+    assert!(png.starts_with(b"\x89PNG") && png.len() > 10_000, "a bar chart per run");
+    // a numeric axis that varies: lines over it
+    let sweep = dir.join("sweep.toml");
+    std::fs::write(
+        &sweep,
+        "[[axis]]\nkey = \"run.duration_s\"\nvalues = [0.03]\n[[axis]]\nkey = \"run.speed_m_s\"\nvalues = [30.0, 60.0]\n",
+    )
+    .unwrap();
+    let lines_dir = dir.join("lines");
+    let o = darts(&["study", "--grid", sweep.to_str().unwrap(), "--out", lines_dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("grid.png"));
+    assert!(std::fs::read(lines_dir.join("grid.png")).unwrap().starts_with(b"\x89PNG"));
     let bad = dir.join("bad.toml");
     std::fs::write(&bad, "[[axis]]\nkey = \"run.sped_m_s\"\nvalues = [30.0]\n").unwrap();
     let o = darts(&["study", "--grid", bad.to_str().unwrap(), "--out", dir.to_str().unwrap()]);

@@ -45,6 +45,10 @@ pub(crate) fn run(args: &StudyArgs) -> Result<()> {
     if m > 0 {
         println!("{m} runs with the second ballast reading in {second_reading_s:.2} s");
     }
+    if args.grid.is_some() {
+        let figure = figures::write_grid_figure(&args.out, &outcomes)?;
+        println!("figure: {}", figure.display());
+    }
     if args.grid.is_none() {
         let mut investigation = Vec::new();
         let mut investigation_s = 0.0;

@@ -205,3 +205,82 @@ pub fn write_investigation_figure(dir: &Path, o: &[Outcome]) -> Result<PathBuf> 
     plot_panels(&path, "Investigation: the paper's cases over speed, linear contact", &panels)?;
     Ok(path)
 }
+
+/// The figure of a custom grid: the three maxima over the first axis with numeric values that
+/// vary (one line per combination of the other axes), or bars per run when no axis is numeric.
+pub fn write_grid_figure(dir: &Path, o: &[Outcome]) -> Result<PathBuf> {
+    type Pick = fn(&Row) -> f64;
+    let quantities: [(&str, &str, Pick); 3] = [
+        ("maximum contact force", "contact force [kN]", |r| r.max_contact_force_n * 1e-3),
+        ("maximum rail deflection", "rail deflection [mm]", |r| r.max_rail_deflection_m * 1e3),
+        ("maximum car body acceleration", "acceleration [m/s2]", |r| r.max_carbody_acceleration_m_s2),
+    ];
+    let keys: Vec<String> = o.first().map(|x| x.case.labels.iter().map(|l| l.0.clone()).collect()).unwrap_or_default();
+    let numeric = |a: usize| o.iter().all(|x| x.case.labels.get(a).is_some_and(|l| l.1.parse::<f64>().is_ok()));
+    let varies = |a: usize| o.iter().any(|x| x.case.labels.get(a) != o[0].case.labels.get(a));
+    let path = dir.join("grid.png");
+    let title = format!("Grid over {}", keys.join(", "));
+    let others = |x: &Outcome, skip: Option<usize>| -> String {
+        let parts: Vec<String> = x
+            .case
+            .labels
+            .iter()
+            .enumerate()
+            .filter(|(i, _)| Some(*i) != skip)
+            .map(|(_, (k, v))| format!("{k} = {v}"))
+            .collect();
+        if parts.is_empty() {
+            "runs".to_string()
+        } else {
+            parts.join(", ")
+        }
+    };
+    if let Some(a) = (0..keys.len()).find(|&a| numeric(a) && varies(a)) {
+        let mut groups: Vec<(String, Vec<&Outcome>)> = Vec::new();
+        for x in o {
+            let g = others(x, Some(a));
+            match groups.iter_mut().find(|(name, _)| *name == g) {
+                Some((_, v)) => v.push(x),
+                None => groups.push((g, vec![x])),
+            }
+        }
+        let xs: Vec<Vec<f64>> = groups
+            .iter()
+            .map(|(_, v)| v.iter().map(|x| x.case.labels[a].1.parse().unwrap_or(f64::NAN)).collect())
+            .collect();
+        let ys: Vec<Vec<Vec<f64>>> = quantities
+            .iter()
+            .map(|(_, _, f)| groups.iter().map(|(_, v)| v.iter().map(|x| f(&x.row)).collect()).collect())
+            .collect();
+        let panels: Vec<Panel> = quantities
+            .iter()
+            .zip(&ys)
+            .map(|((name, unit, _), y)| Panel {
+                title: (*name).into(),
+                x_label: keys[a].clone(),
+                y_label: (*unit).into(),
+                series: groups
+                    .iter()
+                    .zip(xs.iter().zip(y))
+                    .map(|((label, _), (x, y))| Series { label: label.clone(), x, y })
+                    .collect(),
+            })
+            .collect();
+        plot_panels(&path, &title, &panels)?;
+    } else {
+        let categories: Vec<String> = o.iter().map(|x| others(x, None)).collect();
+        let values: Vec<Vec<f64>> = quantities.iter().map(|(_, _, f)| o.iter().map(|x| f(&x.row)).collect()).collect();
+        let charts: Vec<BarChart> = quantities
+            .iter()
+            .zip(&values)
+            .map(|((name, unit, _), v)| BarChart {
+                title: (*name).into(),
+                y_label: (*unit).into(),
+                categories: categories.clone(),
+                groups: vec![((*name).into(), v.as_slice())],
+            })
+            .collect();
+        plot_bars(&path, &title, &charts)?;
+    }
+    Ok(path)
+}
