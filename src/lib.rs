@@ -15,6 +15,7 @@
 //! # Ok::<(), darts::Error>(())
 //! ```
 
+pub mod bytes;
 pub mod capi;
 pub mod cli;
 pub mod contact;

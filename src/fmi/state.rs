@@ -1,10 +1,13 @@
 //! FMU states (FMI 2.0 section 2.1.8): the snapshot behind an `fmi2FMUstate` pointer, its byte
-//! format for `fmi2SerializeFMUstate`, and little-endian byte helpers a model can use for its payload.
+//! format for `fmi2SerializeFMUstate`, and (from [`crate::bytes`]) little-endian byte helpers a model
+//! can use for its payload.
 //!
 //! Format: magic `RSFMI2ST`, format version (u32), GUID (u32 length + UTF-8), layer state (state
 //! machine state, time, experiment, fixed step size), model payload (u64 length + bytes).
 
 use super::model::Experiment;
+/// The byte helpers, under the FMI layer's names.
+pub use crate::bytes::{ByteReader as StateReader, ByteWriter as StateWriter};
 
 const MAGIC: &[u8; 8] = b"RSFMI2ST";
 const FORMAT_VERSION: u32 = 1;
@@ -115,107 +118,5 @@ impl Snapshot {
         let model = r.get_bytes(usize::try_from(n).map_err(|_| "payload too long")?)?.to_vec();
         r.finish()?;
         Ok(Snapshot { state, time, experiment: Experiment { start_time, stop_time, tolerance }, fixed_step, model })
-    }
-}
-
-/// Appends little-endian values to a byte vector.
-#[derive(Default)]
-pub struct StateWriter(Vec<u8>);
-
-impl StateWriter {
-    pub fn put_u8(&mut self, v: u8) {
-        self.0.push(v);
-    }
-    pub fn put_bool(&mut self, v: bool) {
-        self.0.push(v as u8);
-    }
-    pub fn put_u32(&mut self, v: u32) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    pub fn put_i32(&mut self, v: i32) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    pub fn put_u64(&mut self, v: u64) {
-        self.0.extend_from_slice(&v.to_le_bytes());
-    }
-    /// Bit-exact (NaN payloads and signed zeros survive).
-    pub fn put_f64(&mut self, v: f64) {
-        self.0.extend_from_slice(&v.to_bits().to_le_bytes());
-    }
-    pub fn put_f64s(&mut self, v: &[f64]) {
-        self.put_u64(v.len() as u64);
-        v.iter().for_each(|&x| self.put_f64(x));
-    }
-    pub fn put_str(&mut self, v: &str) {
-        self.put_u32(u32::try_from(v.len()).expect("string shorter than 4 GiB"));
-        self.0.extend_from_slice(v.as_bytes());
-    }
-    pub fn put_bytes(&mut self, v: &[u8]) {
-        self.0.extend_from_slice(v);
-    }
-    pub fn into_bytes(self) -> Vec<u8> {
-        self.0
-    }
-}
-
-/// Reads what [`StateWriter`] wrote; every read fails cleanly on truncated input.
-pub struct StateReader<'a> {
-    bytes: &'a [u8],
-    pos: usize,
-}
-
-impl<'a> StateReader<'a> {
-    pub fn new(bytes: &'a [u8]) -> Self {
-        StateReader { bytes, pos: 0 }
-    }
-    pub fn get_bytes(&mut self, n: usize) -> Result<&'a [u8], String> {
-        let end = self.pos.checked_add(n).filter(|&e| e <= self.bytes.len());
-        let end = end.ok_or_else(|| format!("truncated state: {n} bytes wanted at offset {}", self.pos))?;
-        let out = &self.bytes[self.pos..end];
-        self.pos = end;
-        Ok(out)
-    }
-    fn array<const N: usize>(&mut self) -> Result<[u8; N], String> {
-        Ok(self.get_bytes(N)?.try_into().expect("N bytes"))
-    }
-    pub fn get_u8(&mut self) -> Result<u8, String> {
-        Ok(self.array::<1>()?[0])
-    }
-    pub fn get_bool(&mut self) -> Result<bool, String> {
-        match self.get_u8()? {
-            0 => Ok(false),
-            1 => Ok(true),
-            b => Err(format!("bad boolean byte {b}")),
-        }
-    }
-    pub fn get_u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.array()?))
-    }
-    pub fn get_i32(&mut self) -> Result<i32, String> {
-        Ok(i32::from_le_bytes(self.array()?))
-    }
-    pub fn get_u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.array()?))
-    }
-    pub fn get_f64(&mut self) -> Result<f64, String> {
-        Ok(f64::from_bits(u64::from_le_bytes(self.array()?)))
-    }
-    pub fn get_f64s(&mut self) -> Result<Vec<f64>, String> {
-        let n = usize::try_from(self.get_u64()?).map_err(|_| "length too large")?;
-        if n > (self.bytes.len() - self.pos) / 8 {
-            return Err(format!("truncated state: {n} Reals wanted"));
-        }
-        (0..n).map(|_| self.get_f64()).collect()
-    }
-    pub fn get_str(&mut self) -> Result<String, String> {
-        let n = self.get_u32()? as usize;
-        String::from_utf8(self.get_bytes(n)?.to_vec()).map_err(|_| "string is not UTF-8".to_string())
-    }
-    /// Fails if bytes are left over.
-    pub fn finish(&self) -> Result<(), String> {
-        match self.bytes.len() - self.pos {
-            0 => Ok(()),
-            n => Err(format!("{n} unexpected bytes at the end of the state")),
-        }
     }
 }

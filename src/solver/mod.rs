@@ -17,4 +17,3 @@ pub mod statics;
 
 pub use simulation::Simulation;
 pub mod inputs;
-pub mod snapshot;

@@ -1,8 +1,8 @@
 //! Saving and restoring a simulation's state to and from bytes (FMU states, the C API).
 
 use super::Simulation;
+use crate::bytes::{ByteReader, ByteWriter};
 use crate::error::{Error, Result};
-use crate::solver::snapshot::{Reader, Writer};
 
 const MAGIC: u64 = u64::from_le_bytes(*b"DARTSst1");
 
@@ -11,49 +11,49 @@ impl Simulation {
     /// and acceleration, contact forces, inputs and the time step. Restoring it with
     /// [`Simulation::restore_state`] into a simulation of the same scenario continues exactly.
     pub fn save_state(&self) -> Vec<u8> {
-        let mut w = Writer::default();
-        w.u64(MAGIC);
+        let mut w = ByteWriter::default();
+        w.put_u64(MAGIC);
         self.write_shape(&mut w);
-        w.f64(self.op.hht.dt);
-        w.f64(self.time_s);
-        w.u64(self.steps);
-        w.f64(self.time_base_s);
-        w.u64(self.steps_base);
-        w.f64(self.position_m);
-        w.f64(self.speed_m_s);
+        w.put_f64(self.op.hht.dt);
+        w.put_f64(self.time_s);
+        w.put_u64(self.steps);
+        w.put_f64(self.time_base_s);
+        w.put_u64(self.steps_base);
+        w.put_f64(self.position_m);
+        w.put_f64(self.speed_m_s);
         for m in [&self.track, &self.vehicle] {
-            w.f64s(&m.u);
-            w.f64s(&m.v);
-            w.f64s(&m.a);
+            w.put_f64s(&m.u);
+            w.put_f64s(&m.v);
+            w.put_f64s(&m.a);
         }
-        w.f64s(&self.work.rhs);
-        w.f64s(&self.forces);
-        w.f64s(&self.static_state.forces);
-        w.f64s(&self.extra_irregularity_m);
-        w.f64(self.leading_irregularity_m);
-        w.u64(self.newton_iterations);
-        w.u64(self.contact_loss_steps);
+        w.put_f64s(&self.work.rhs);
+        w.put_f64s(&self.forces);
+        w.put_f64s(&self.static_state.forces);
+        w.put_f64s(&self.extra_irregularity_m);
+        w.put_f64(self.leading_irregularity_m);
+        w.put_u64(self.newton_iterations);
+        w.put_u64(self.contact_loss_steps);
         match self.leading_profile.last() {
             Some((x, r)) => {
-                w.u64(1);
-                w.f64(x);
-                w.f64(r);
+                w.put_u64(1);
+                w.put_f64(x);
+                w.put_f64(r);
             }
-            None => w.u64(0),
+            None => w.put_u64(0),
         }
         let samples: Vec<(i64, f64)> = self.leading_profile.samples().collect();
-        w.u64(samples.len() as u64);
+        w.put_u64(samples.len() as u64);
         for (g, d) in samples {
-            w.i64(g);
-            w.f64(d);
+            w.put_i64(g);
+            w.put_f64(d);
         }
-        w.0
+        w.into_bytes()
     }
 
-    fn write_shape(&self, w: &mut Writer) {
-        w.u64(self.track.u.len() as u64);
-        w.u64(self.vehicle.u.len() as u64);
-        w.u64(self.forces.len() as u64);
+    fn write_shape(&self, w: &mut ByteWriter) {
+        w.put_u64(self.track.u.len() as u64);
+        w.put_u64(self.vehicle.u.len() as u64);
+        w.put_u64(self.forces.len() as u64);
     }
 
     /// Restores a state saved by [`Simulation::save_state`]; fails (leaving this simulation
@@ -102,55 +102,54 @@ struct StateTarget {
 
 impl StateTarget {
     fn read_state(&mut self, bytes: &[u8]) -> Result<()> {
-        let mut r = Reader::new(bytes);
-        if r.u64()? != MAGIC {
-            return Err(Error::invalid("state", "these bytes are not a DARTS simulation state"));
+        self.read(bytes).map_err(|m| Error::invalid("state", m))
+    }
+
+    fn read(&mut self, bytes: &[u8]) -> std::result::Result<(), String> {
+        let mut r = ByteReader::new(bytes);
+        if r.get_u64()? != MAGIC {
+            return Err("these bytes are not a DARTS simulation state".into());
         }
-        let shape = [r.u64()?, r.u64()?, r.u64()?];
+        let shape = [r.get_u64()?, r.get_u64()?, r.get_u64()?];
         let mine = [self.track.u.len() as u64, self.vehicle.u.len() as u64, self.forces.len() as u64];
         if shape != mine {
-            return Err(Error::invalid(
-                "state",
-                format!(
-                    "the state is of another model ({shape:?} track/vehicle/wheel unknowns, this one has {mine:?})"
-                ),
+            return Err(format!(
+                "the state is of another model ({shape:?} track/vehicle/wheel unknowns, this one has {mine:?})"
             ));
         }
-        self.dt = r.f64()?;
-        self.time_s = r.f64()?;
-        self.steps = r.u64()?;
-        self.time_base_s = r.f64()?;
-        self.steps_base = r.u64()?;
-        self.position_m = r.f64()?;
-        self.speed_m_s = r.f64()?;
+        self.dt = r.get_f64()?;
+        self.time_s = r.get_f64()?;
+        self.steps = r.get_u64()?;
+        self.time_base_s = r.get_f64()?;
+        self.steps_base = r.get_u64()?;
+        self.position_m = r.get_f64()?;
+        self.speed_m_s = r.get_f64()?;
         for m in [&mut self.track, &mut self.vehicle] {
-            r.f64s_into(&mut m.u, "displacements")?;
-            r.f64s_into(&mut m.v, "velocities")?;
-            r.f64s_into(&mut m.a, "accelerations")?;
+            r.get_f64s_into(&mut m.u, "displacements")?;
+            r.get_f64s_into(&mut m.v, "velocities")?;
+            r.get_f64s_into(&mut m.a, "accelerations")?;
         }
-        r.f64s_into(&mut self.rhs, "track right-hand side")?;
-        r.f64s_into(&mut self.forces, "contact forces")?;
-        r.f64s_into(&mut self.static_forces, "static contact forces")?;
-        r.f64s_into(&mut self.extra, "wheel irregularities")?;
-        self.leading = r.f64()?;
-        self.newton_iterations = r.u64()?;
-        self.contact_loss_steps = r.u64()?;
-        self.last = match r.u64()? {
+        r.get_f64s_into(&mut self.rhs, "track right-hand side")?;
+        r.get_f64s_into(&mut self.forces, "contact forces")?;
+        r.get_f64s_into(&mut self.static_forces, "static contact forces")?;
+        r.get_f64s_into(&mut self.extra, "wheel irregularities")?;
+        self.leading = r.get_f64()?;
+        self.newton_iterations = r.get_u64()?;
+        self.contact_loss_steps = r.get_u64()?;
+        self.last = match r.get_u64()? {
             0 => None,
-            1 => Some((r.f64()?, r.f64()?)),
-            _ => return Err(Error::invalid("state", "corrupt state (leading profile)")),
+            1 => Some((r.get_f64()?, r.get_f64()?)),
+            _ => return Err("corrupt state (leading profile)".into()),
         };
-        let n = r.u64()? as usize;
+        let n = r.get_u64()? as usize;
         if n > bytes.len() / 16 {
-            return Err(Error::invalid("state", "corrupt state (leading profile length)"));
+            return Err("corrupt state (leading profile length)".into());
         }
-        self.samples = (0..n).map(|_| Ok((r.i64()?, r.f64()?))).collect::<Result<_>>()?;
-        if !r.finished() {
-            return Err(Error::invalid("state", "the state has trailing bytes"));
-        }
+        self.samples = (0..n).map(|_| Ok((r.get_i64()?, r.get_f64()?))).collect::<std::result::Result<_, String>>()?;
+        r.finish().map_err(|_| "the state has trailing bytes".to_string())?;
         let finite = [self.dt, self.time_s, self.time_base_s, self.position_m, self.speed_m_s, self.leading];
         if finite.iter().any(|v| !v.is_finite()) || !(1e-6..=0.1).contains(&self.dt) {
-            return Err(Error::invalid("state", "corrupt state (non-finite values)"));
+            return Err("corrupt state (non-finite values)".into());
         }
         Ok(())
     }
