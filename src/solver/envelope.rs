@@ -213,21 +213,13 @@ impl EnvelopeCholesky {
         let z = &mut self.work;
         // L z = b: z_i = b_i / L_ii - sum_j (L_ij / L_ii) z_j; band row i reads z[i - w .. i],
         // which is work[i .. i + w]. With the width known at compile time the last w unknowns
-        // stay in registers; otherwise the newest does (the row's last entry).
+        // stay in registers.
         if W > 0 {
             forward_in_registers::<W>(&self.band, z);
         } else {
-            let mut newest = 0.0;
             for (i, row) in self.band.chunks_exact(w).enumerate() {
                 let (before, at) = z.split_at_mut(w + i);
-                let (last, row) = row.split_last().expect("w > 0");
-                let mut acc = at[0];
-                for (l, zj) in row.iter().zip(&before[i..]) {
-                    acc -= l * zj;
-                }
-                acc -= last * newest;
-                at[0] = acc;
-                newest = acc;
+                at[0] -= dot(row, &before[i..]);
             }
         }
         let mut offset = 0;
@@ -248,21 +240,16 @@ impl EnvelopeCholesky {
                 *zj -= l * yi;
             }
         }
-        // Likewise the unknowns each band row updates (or, without a compile-time width, the next).
+        // Likewise the unknowns each band row updates.
         if W > 0 {
             backward_in_registers::<W>(&self.band, z, self.band_rows);
         } else {
-            let mut next = z.last().copied().unwrap_or(0.0);
             for (i, row) in self.band.chunks_exact(w).enumerate().rev() {
                 let (before, at) = z.split_at_mut(w + i);
-                let yi = if i + 1 == self.band_rows { at[0] } else { next };
-                at[0] = yi;
-                let (last, row) = row.split_last().expect("w > 0");
-                let (z_last, before) = before[i..].split_last_mut().expect("w > 0");
-                for (zj, l) in before.iter_mut().zip(row) {
+                let yi = at[0];
+                for (zj, l) in before[i..].iter_mut().zip(row) {
                     *zj -= l * yi;
                 }
-                next = *z_last - last * yi;
             }
         }
         for (zk, s) in z[w..].iter_mut().zip(&self.inv_diag) {
@@ -330,7 +317,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::solver::sparse::SparseCholesky;
 
@@ -397,6 +384,38 @@ mod tests {
         // ring order: a band plus the full rows of the last node (3 DOFs at most)
         let f = EnvelopeCholesky::new(&a, w, &ring_order).unwrap();
         assert!(f.envelope_len() < 8 * n + 3 * n, "{}", f.envelope_len());
+    }
+
+    /// A band of half-width 10 (wider than the widths compiled in), closed into a ring.
+    pub(crate) fn wide_band(n: usize) -> TrackMatrices {
+        let mut e = Vec::new();
+        for i in 0..n {
+            e.push((i, i, [3.0, 0.5, 40.0]));
+            for d in 1..=10 {
+                let j = (i + d) % n;
+                let v = [0.1 / d as f64, 0.02, -1.0 / d as f64];
+                e.push((i, j, v));
+                e.push((j, i, v));
+            }
+        }
+        TrackMatrices::from_entries(n, e)
+    }
+
+    #[test]
+    fn wide_bands_solve_without_a_compile_time_width() {
+        let a = wide_band(60);
+        let w = [1.0, 1.0, 1.0];
+        let order: Vec<usize> = (0..60).collect();
+        let mut f = EnvelopeCholesky::new(&a, w, &order).unwrap();
+        assert!(f.band_width_and_full_rows().0 > 8, "{:?}", f.band_width_and_full_rows());
+        let b: Vec<f64> = (0..60).map(|i| (i % 7) as f64 - 3.0).collect();
+        let mut x = b.clone();
+        f.solve_in_place(&mut x);
+        let mut ax = vec![0.0; 60];
+        a.mul_combination(w, &x, &mut ax);
+        for (p, q) in ax.iter().zip(&b) {
+            assert!((p - q).abs() < 1e-10, "{p} vs {q}");
+        }
     }
 
     #[test]

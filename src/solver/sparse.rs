@@ -73,8 +73,12 @@ impl MassDampingBand {
         let w = if W == 0 { self.w } else { W };
         let n = y.len();
         let pair = |v: &[f64; 2], x: &[f64; 2]| v[0] * x[0] + v[1] * x[1];
-        for (i, row) in self.rows.chunks_exact(w + 1).enumerate().take(w.min(n)) {
-            for (t, v) in row.iter().enumerate().skip(w - i) {
+        // the first W rows (all rows without a compile-time width) entry by entry, the rest with
+        // y[i - W .. i] in registers: each row adds to them and stores only the one that is final,
+        // so that no row reads back what the rows just before it stored
+        let windowed = W > 0 && n > W;
+        for (i, row) in self.rows.chunks_exact(w + 1).enumerate().take(if windowed { W } else { n }) {
+            for (t, v) in row.iter().enumerate().skip(w.saturating_sub(i)) {
                 let j = i + t - w;
                 y[i] += pair(v, &x[j]);
                 if j != i {
@@ -82,9 +86,7 @@ impl MassDampingBand {
                 }
             }
         }
-        if W > 0 && n > W {
-            // y[i - W .. i] in registers: each row adds to them and stores only the one that is
-            // final, so that no row reads back what the rows just before it stored
+        if windowed {
             let mut window: [f64; W] = std::array::from_fn(|t| y[t]);
             for (i, row) in self.rows.chunks_exact(W + 1).enumerate().skip(W) {
                 let xi = x[i];
@@ -102,21 +104,6 @@ impl MassDampingBand {
                 window = std::array::from_fn(|t| if t + 1 < W { window[t + 1] } else { yi });
             }
             y[n - W..].copy_from_slice(&window);
-        } else {
-            for (i, row) in self.rows.chunks_exact(w + 1).enumerate().skip(w) {
-                let xi = x[i];
-                let (diag, row) = row.split_last().expect("w + 1 > 0");
-                let xs = &x[i - w..i];
-                let mut acc = [diag[0] * xi[0], diag[1] * xi[1]];
-                for (v, xj) in row.iter().zip(xs) {
-                    acc[0] += v[0] * xj[0];
-                    acc[1] += v[1] * xj[1];
-                }
-                for (yj, v) in y[i - w..i].iter_mut().zip(row) {
-                    *yj += v[0] * xi[0] + v[1] * xi[1];
-                }
-                y[i] += acc[0] + acc[1];
-            }
         }
         for &(i, j, v) in &self.far {
             y[i] += pair(&v, &x[j]);
@@ -318,6 +305,24 @@ impl SparseCholesky {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn band_product_of_a_wide_band_equals_the_column_products() {
+        let m = crate::solver::envelope::tests::wide_band(60);
+        assert!(m.band.as_ref().is_some_and(|b| b.w > 8), "the width is not compiled in");
+        let pairs: Vec<[f64; 2]> = (0..60).map(|i| [(i % 5) as f64 - 2.0, (i % 3) as f64]).collect();
+        let p: Vec<f64> = (0..60).map(|i| i as f64 * 0.1).collect();
+        let mut y = vec![0.0; 60];
+        m.mul_mass_damping(&pairs, 2.0, &p, &mut y);
+        let xm: Vec<f64> = pairs.iter().map(|v| v[0]).collect();
+        let xc: Vec<f64> = pairs.iter().map(|v| v[1]).collect();
+        let (mut a, mut b) = (vec![0.0; 60], vec![0.0; 60]);
+        m.mul_one(0, &xm, &mut a);
+        m.mul_one(1, &xc, &mut b);
+        for i in 0..60 {
+            assert!((y[i] - (a[i] + b[i] + 2.0 * p[i])).abs() < 1e-12, "{i}");
+        }
+    }
 
     #[test]
     fn fused_product_and_solve_agree_with_dense() {

@@ -89,22 +89,16 @@ pub fn why(index: usize, paper: &[Outcome], o: &[Outcome]) -> Option<String> {
         3 => {
             let ballasted = short("ballasted", force_factor);
             let (v_peak, k_peak) = peak(&ballasted);
-            let lengths: Vec<String> = inv::BALLAST_LENGTHS_M
+            let length_curve = inv::curve(o, sweep::BALLAST_LENGTH, "ballasted", force_factor);
+            let lengths: Vec<String> = length_curve
                 .iter()
-                .filter_map(|l| {
-                    let r = inv::get(o, sweep::BALLAST_LENGTH, "ballasted", &format!("{l}"))?;
-                    Some(format!("{l} m: {:.2} ({:.2} mm)", force_factor(r), deflection_mm(r)))
-                })
+                .zip(inv::curve(o, sweep::BALLAST_LENGTH, "ballasted", deflection_mm))
+                .map(|((l, k), (_, d))| format!("{l} m: {k:.2} ({d:.2} mm)"))
                 .collect();
             let piles = short("ers-piles-6m", force_factor);
-            let damping: Vec<String> = inv::FILL_DAMPING_FACTORS
+            let damping: Vec<String> = inv::curve(o, sweep::FILL_DAMPING, "ers-piles-6m", force_factor)
                 .iter()
-                .filter_map(|f| {
-                    Some(format!(
-                        "x {f}: {:.2}",
-                        at(sweep::FILL_DAMPING, "ers-piles-6m", &format!("{f}"), force_factor)?
-                    ))
-                })
+                .map(|(f, k)| format!("x {f}: {k:.2}"))
                 .collect();
             let stiffness: Vec<String> = inv::PILE_STIFFNESSES_N_M
                 .iter()
@@ -115,10 +109,6 @@ pub fn why(index: usize, paper: &[Outcome], o: &[Outcome]) -> Option<String> {
                 })
                 .collect();
             let rigid = short("ers-rigid", force_factor);
-            let length_curve: Vec<(f64, f64)> = inv::BALLAST_LENGTHS_M
-                .iter()
-                .filter_map(|l| Some((*l, at(sweep::BALLAST_LENGTH, "ballasted", &format!("{l}"), force_factor)?)))
-                .collect();
             let paper_between = bracket(&length_curve, 3.0)
                 .map_or("outside the lengths tried".to_string(), |(a, b)| {
                     format!("between ballast lengths of {a} m and {b} m")
@@ -164,14 +154,9 @@ pub fn why(index: usize, paper: &[Outcome], o: &[Outcome]) -> Option<String> {
                 .sum();
             let ers =
                 find(paper, "ers-rigid", ContactLawKind::Linear, 3.0, 90.0).map_or(f64::NAN, |x| deflection_mm(&x.row));
-            let lengths: Vec<String> = inv::BALLAST_LENGTHS_M
+            let lengths: Vec<String> = inv::curve(o, sweep::BALLAST_LENGTH, "ballasted", deflection_mm)
                 .iter()
-                .filter_map(|l| {
-                    Some(format!(
-                        "{l} m: {:.2} mm",
-                        at(sweep::BALLAST_LENGTH, "ballasted", &format!("{l}"), deflection_mm)?
-                    ))
-                })
+                .map(|(l, d)| format!("{l} m: {d:.2} mm"))
                 .collect();
             let _ = write!(
                 m,

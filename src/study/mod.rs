@@ -110,29 +110,25 @@ pub fn run_cases(cases: Vec<Case>, progress: bool) -> Result<Vec<Outcome>> {
     };
     // Longest runs first (steps x track size), each core taking the next when it is free, so
     // that no long run is left for the end while the other cores wait.
-    let mut queue: Vec<usize> = (0..cases.len()).collect();
-    queue.sort_by(|&a, &b| estimated_cost(&cases[b]).total_cmp(&estimated_cost(&cases[a])));
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let slots: Vec<std::sync::Mutex<Option<Result<Outcome>>>> =
-        cases.iter().map(|_| std::sync::Mutex::new(None)).collect();
-    let cases: Vec<std::sync::Mutex<Option<Case>>> =
-        cases.into_iter().map(|c| std::sync::Mutex::new(Some(c))).collect();
+    let mut queue: Vec<(usize, Case)> = cases.into_iter().enumerate().collect();
+    queue.sort_by(|a, b| estimated_cost(&b.1).total_cmp(&estimated_cost(&a.1)));
+    let queue = std::sync::Mutex::new(queue.into_iter());
+    let done = std::sync::Mutex::new(Vec::with_capacity(queue.lock().expect("the queue").len()));
     rayon::scope(|scope| {
         for _ in 0..rayon::current_num_threads() {
             scope.spawn(|_| loop {
-                let k = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                let Some(&i) = queue.get(k) else { break };
-                let case = cases[i].lock().expect("a case lock").take().expect("each case runs once");
+                let Some((i, case)) = queue.lock().expect("the queue").next() else { break };
                 let result = run_case(case);
-                *slots[i].lock().expect("a result lock") = Some(result);
+                done.lock().expect("the results").push((i, result));
                 if let Some(b) = &bar {
                     b.inc(1);
                 }
             });
         }
     });
-    let outcomes: Vec<Result<Outcome>> =
-        slots.into_iter().map(|slot| slot.into_inner().expect("a result lock").expect("every case ran")).collect();
+    let mut done = done.into_inner().expect("the results");
+    done.sort_by_key(|(i, _)| *i);
+    let outcomes: Vec<Result<Outcome>> = done.into_iter().map(|(_, r)| r).collect();
     if let Some(b) = bar {
         b.finish_and_clear();
     }
