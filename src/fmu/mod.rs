@@ -46,13 +46,7 @@ fn track_kind(value: i32) -> Option<TrackKind> {
 
 /// The first (1 - cos) component of a scenario: the FMU's tunable built-in shape.
 fn builtin_cosine(s: &Scenario) -> (f64, f64) {
-    s.irregularity
-        .iter()
-        .find_map(|c| match c {
-            IrregularitySpec::Cosine { amplitude_m, wavelength_m } => Some((*amplitude_m, *wavelength_m)),
-            _ => None,
-        })
-        .unwrap_or((0.0, 12.5))
+    s.first_cosine().map_or((0.0, 12.5), |(wavelength, amplitude)| (amplitude, wavelength))
 }
 
 /// The scenario's irregularity with the built-in shape set to `(amplitude, wavelength)`.

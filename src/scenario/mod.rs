@@ -129,6 +129,14 @@ impl Scenario {
         Ok(())
     }
 
+    /// `(wavelength, amplitude)` of the first (1 - cos) component of the irregularity.
+    pub fn first_cosine(&self) -> Option<(f64, f64)> {
+        self.irregularity.iter().find_map(|c| match c {
+            IrregularitySpec::Cosine { amplitude_m, wavelength_m } => Some((*wavelength_m, *amplitude_m)),
+            _ => None,
+        })
+    }
+
     /// The shortest wavelength in the irregularity: a cosine's wavelength, a random profile's
     /// `min_wavelength_m`; a sampled profile does not count (its content is not known).
     pub fn shortest_wavelength_m(&self) -> Option<f64> {

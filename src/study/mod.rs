@@ -181,13 +181,7 @@ fn describe(c: &Case) -> String {
 
 /// The (1 - cos) shape of a case.
 pub fn shape_of(s: &Scenario) -> (f64, f64) {
-    s.irregularity
-        .iter()
-        .find_map(|c| match c {
-            IrregularitySpec::Cosine { amplitude_m, wavelength_m } => Some((*wavelength_m, *amplitude_m)),
-            _ => None,
-        })
-        .unwrap_or((0.0, 0.0))
+    s.first_cosine().unwrap_or((0.0, 0.0))
 }
 
 /// Writes the study CSV: one row per run.
