@@ -1,6 +1,7 @@
 //! Little-endian values in a byte vector, and reading them back with a clean error on truncated
 //! or corrupt input: the format of FMU states ([`crate::fmi`]) and of simulation states
-//! ([`crate::solver::Simulation::save_state`]).
+//! ([`crate::solver::Simulation::save_state`]); and a [`Fingerprint`] of the values that define a
+//! model, which a saved state carries so that it is restored only into the same model.
 
 /// Appends little-endian values to a byte vector.
 #[derive(Default)]
@@ -121,6 +122,43 @@ impl<'a> ByteReader<'a> {
     }
 }
 
+/// A 64-bit FNV-1a hash of a sequence of values (Reals by their bits): equal for the same values
+/// in the same order, different (but for a 2^-64 chance) otherwise. Not cryptographic.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Fingerprint(u64);
+
+impl Default for Fingerprint {
+    fn default() -> Self {
+        Fingerprint(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Fingerprint {
+    pub fn add_bytes(&mut self, bytes: &[u8]) {
+        const PRIME: u64 = 0x0000_0100_0000_01b3;
+        self.0 = bytes.iter().fold(self.0, |h, &b| (h ^ b as u64).wrapping_mul(PRIME));
+    }
+    pub fn add_u64(&mut self, v: u64) {
+        self.add_bytes(&v.to_le_bytes());
+    }
+    pub fn add_f64(&mut self, v: f64) {
+        self.add_u64(v.to_bits());
+    }
+    /// The length, then every value.
+    pub fn add_f64s<'a>(&mut self, v: impl ExactSizeIterator<Item = &'a f64>) {
+        self.add_u64(v.len() as u64);
+        v.for_each(|&x| self.add_f64(x));
+    }
+    /// The length, then every value.
+    pub fn add_usizes<'a>(&mut self, v: impl ExactSizeIterator<Item = &'a usize>) {
+        self.add_u64(v.len() as u64);
+        v.for_each(|&x| self.add_u64(x as u64));
+    }
+    pub fn value(self) -> u64 {
+        self.0
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -144,5 +182,19 @@ mod tests {
         assert!(short.get_u64().is_err());
         let mut wrong = ByteReader::new(&bytes[8..]);
         assert!(wrong.get_f64s_into(&mut [0.0; 3], "v").unwrap_err().contains("another model"));
+    }
+
+    #[test]
+    fn fingerprints_tell_values_and_their_order_apart() {
+        let of = |v: &[f64]| {
+            let mut f = Fingerprint::default();
+            f.add_f64s(v.iter());
+            f.value()
+        };
+        assert_eq!(of(&[1.0, 2.0]), of(&[1.0, 2.0]));
+        assert_ne!(of(&[1.0, 2.0]), of(&[2.0, 1.0]));
+        assert_ne!(of(&[1.0, 2.0]), of(&[1.0, 2.0 + f64::EPSILON * 2.0]));
+        assert_ne!(of(&[0.0]), of(&[-0.0]), "bits, not values");
+        assert_ne!(of(&[]), of(&[0.0]), "the length counts");
     }
 }

@@ -23,6 +23,7 @@ pub mod error;
 pub mod fmi;
 pub mod fmu;
 pub mod irregularity;
+pub mod limits;
 pub mod model;
 pub mod output;
 pub mod run;

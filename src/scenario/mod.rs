@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::contact::ContactConfig;
 use crate::error::{check_positive, check_range, Error, Result};
 use crate::irregularity::IrregularitySpec;
+use crate::limits::{SPEED_MAX_M_S, TIME_STEP_MAX_S, TIME_STEP_MIN_S};
 use crate::track::TrackConfig;
 use crate::vehicle::TrainConfig;
 
@@ -119,11 +120,11 @@ impl Scenario {
 
     /// Checks the `[run]` and `[solver]` tables (the others are checked when the model is built).
     pub fn validate_run(&self) -> Result<()> {
-        check_range("run.speed_m_s", self.run.speed_m_s, 0.0, 200.0)?;
+        check_range("run.speed_m_s", self.run.speed_m_s, 0.0, SPEED_MAX_M_S)?;
         check_positive("run.duration_s", self.run.duration_s, 1e5)?;
         check_range("run.start_position_m", self.run.start_position_m, -1e6, 1e6)?;
         check_range("run.report_window_s", self.run.report_window_s, 0.0, 1e5)?;
-        check_range("solver.time_step_s", self.solver.time_step_s, 1e-6, 0.1)?;
+        check_range("solver.time_step_s", self.solver.time_step_s, TIME_STEP_MIN_S, TIME_STEP_MAX_S)?;
         check_range("solver.hht_alpha", self.solver.hht_alpha, -1.0 / 3.0, 0.0)?;
         check_range("solver.steps_per_wavelength", self.solver.steps_per_wavelength, 0.0, 1000.0)?;
         Ok(())

@@ -5,7 +5,7 @@
 /// Records the leading wheel's input depth along the travelled position on a uniform grid, so
 /// that a wheel `s` metres behind reads what the leading wheel met at `x - s`. Fixed memory:
 /// the grid covers the train's length (plus a margin) and older samples are overwritten.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct LeadingProfile {
     spacing_m: f64,
     /// Grid index stored in each slot (`i64::MIN`: empty), and its depth.
@@ -13,6 +13,11 @@ pub struct LeadingProfile {
     depth: Vec<f64>,
     /// Last recorded point: position and depth.
     last: Option<(f64, f64)>,
+    /// What the last [`record`](Self::record) overwrote, for [`undo_record`](Self::undo_record):
+    /// `(slot, index, depth)` before it, and `last` before it (capacity: every slot, so that
+    /// recording never allocates).
+    undo: Vec<(usize, i64, f64)>,
+    undo_last: Option<(f64, f64)>,
 }
 
 impl LeadingProfile {
@@ -22,13 +27,22 @@ impl LeadingProfile {
     /// A recorder for a train whose last wheel is `train_length_m` behind the first.
     pub fn new(train_length_m: f64) -> Self {
         let slots = ((train_length_m + 1.0) / Self::SPACING_M).ceil() as usize + 2;
-        Self { spacing_m: Self::SPACING_M, index: vec![i64::MIN; slots], depth: vec![0.0; slots], last: None }
+        Self {
+            spacing_m: Self::SPACING_M,
+            index: vec![i64::MIN; slots],
+            depth: vec![0.0; slots],
+            last: None,
+            undo: Vec::with_capacity(slots),
+            undo_last: None,
+        }
     }
 
     /// Forgets everything.
     pub fn clear(&mut self) {
         self.index.iter_mut().for_each(|i| *i = i64::MIN);
         self.last = None;
+        self.undo.clear();
+        self.undo_last = None;
     }
 
     /// The leading wheel is at `x` with input depth `r`: records the grid points passed since
@@ -42,17 +56,29 @@ impl LeadingProfile {
             (x / self.spacing_m).ceil() as i64
         };
         let g_end = (x / self.spacing_m).floor() as i64;
+        self.undo.clear();
+        self.undo_last = self.last;
         // only the last `n` grid points can be kept
         for g in g_start.max(g_end - n + 1)..=g_end {
             let xg = g as f64 * self.spacing_m;
             let t = if x > x0 { ((xg - x0) / (x - x0)).clamp(0.0, 1.0) } else { 1.0 };
             let slot = g.rem_euclid(n) as usize;
+            self.undo.push((slot, self.index[slot], self.depth[slot]));
             self.index[slot] = g;
             self.depth[slot] = r0 + t * (r - r0);
         }
         if self.last.is_none_or(|(xl, _)| x >= xl) {
             self.last = Some((x, r));
         }
+    }
+
+    /// Takes the last [`record`](Self::record) back (a time step that failed); once only.
+    pub fn undo_record(&mut self) {
+        for &(slot, index, depth) in self.undo.iter().rev() {
+            (self.index[slot], self.depth[slot]) = (index, depth);
+        }
+        self.undo.clear();
+        self.last = self.undo_last;
     }
 
     /// Depth recorded at travelled position `x` (0 where the leading wheel has not been).
@@ -98,6 +124,14 @@ impl LeadingProfile {
     }
 }
 
+impl PartialEq for LeadingProfile {
+    /// The recorded profile (not what an undo would restore).
+    fn eq(&self, other: &Self) -> bool {
+        (self.spacing_m, &self.index, &self.depth, self.last)
+            == (other.spacing_m, &other.index, &other.depth, other.last)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -129,6 +163,21 @@ mod tests {
         let mut q = LeadingProfile::new(100.0);
         q.restore(&samples, p.last());
         assert_eq!(p, q);
+    }
+
+    #[test]
+    fn a_record_can_be_taken_back() {
+        let mut p = LeadingProfile::new(5.0);
+        p.record(1.0, 0.0);
+        p.record(3.0, 1.0);
+        let before = p.clone();
+        // a step over more than the whole grid overwrites every slot
+        p.record(20.0, 5.0);
+        assert_ne!(p, before);
+        p.undo_record();
+        assert_eq!(p, before);
+        p.record(3.5, 2.0);
+        assert!((p.depth_at(3.25) - 1.5).abs() < 1e-12, "recording goes on from the restored point");
     }
 
     #[test]

@@ -115,6 +115,14 @@ impl MassDampingBand {
 impl TrackMatrices {
     /// Builds the matrices from `(row, col, [m, c, k])` entries; duplicates are summed.
     /// The caller adds both triangles of every symmetric contribution.
+    /// Adds the pattern and every value to `f` (a model's fingerprint).
+    pub fn fingerprint(&self, f: &mut crate::bytes::Fingerprint) {
+        f.add_usizes([self.n].iter());
+        f.add_usizes(self.col_ptr.iter());
+        f.add_usizes(self.row_idx.iter());
+        f.add_f64s(self.values.as_flattened().iter());
+    }
+
     pub fn from_entries(n: usize, entries: Vec<(usize, usize, [f64; 3])>) -> Self {
         // bucket by column (counting sort), then sort each short column by row
         let mut bucket_start = vec![0usize; n + 1];

@@ -12,6 +12,7 @@ use super::periodic::PeriodicCompliance;
 use super::statics::{solve_static, StaticState};
 use crate::contact::{ContactLaw, ContactLawKind};
 use crate::error::{check_range, Error, Result};
+use crate::limits::{INPUT_IRREGULARITY_MAX_M, SPEED_MAX_M_S, TIME_STEP_MAX_S, TIME_STEP_MIN_S};
 use crate::model::Model;
 use crate::output::{CarbodyOutput, StepOutput, WheelOutput};
 use crate::scenario::Scenario;
@@ -149,6 +150,8 @@ pub struct Simulation {
     extra_irregularity_m: Vec<f64>,
     leading_irregularity_m: f64,
     leading_profile: LeadingProfile,
+    /// Identifies the model in saved states (`persist::fingerprint`).
+    fingerprint: u64,
 }
 
 /// How many operators of other step sizes are kept.
@@ -171,9 +174,9 @@ impl Simulation {
 
     /// Builds from an assembled model.
     pub fn from_model(model: Model, dt: f64, alpha: f64, start_position_m: f64, speed_m_s: f64) -> Result<Simulation> {
-        check_range("solver.time_step_s", dt, 1e-6, 0.1)?;
+        check_range("solver.time_step_s", dt, TIME_STEP_MIN_S, TIME_STEP_MAX_S)?;
         check_range("solver.hht_alpha", alpha, -1.0 / 3.0, 0.0)?;
-        check_range("run.speed_m_s", speed_m_s, 0.0, 200.0)?;
+        check_range("run.speed_m_s", speed_m_s, 0.0, SPEED_MAX_M_S)?;
         let nw = model.vehicle.wheels.len();
         let nv = model.vehicle.ndof();
         let points: Vec<RailPoint> =
@@ -194,6 +197,7 @@ impl Simulation {
         };
         let static_state = StaticState { z: DVector::zeros(nv), forces: vec![0.0; nw], track_u: Vec::new() };
         let op = StepOperator::new(&model, dt, alpha)?;
+        let fingerprint = persist::fingerprint(&model, &law, alpha);
         let ndof = model.track.as_ref().map_or(0, |t| t.ndof);
         let track = Motion::at_rest(vec![0.0; ndof]);
         let vehicle = Motion::at_rest(vec![0.0; nv]);
@@ -252,6 +256,7 @@ impl Simulation {
             work,
             output,
             newton_iterations: 0,
+            fingerprint,
         };
         sim.settle()?;
         Ok(sim)
@@ -344,7 +349,7 @@ impl Simulation {
 
     /// Sets the speed for the following steps.
     pub fn set_speed(&mut self, speed_m_s: f64) -> Result<()> {
-        check_range("speed", speed_m_s, 0.0, 200.0)?;
+        check_range("speed", speed_m_s, 0.0, SPEED_MAX_M_S)?;
         self.speed_m_s = speed_m_s;
         Ok(())
     }
@@ -352,7 +357,7 @@ impl Simulation {
     /// Changes the time step size. The effective matrices are factored once per step size: the
     /// last few sizes are kept, and a size within 1e-12 of a kept one reuses it.
     pub fn set_time_step(&mut self, dt: f64) -> Result<()> {
-        check_range("time step", dt, 1e-6, 0.1)?;
+        check_range("time step", dt, TIME_STEP_MIN_S, TIME_STEP_MAX_S)?;
         let same = |a: f64| (a - dt).abs() <= 1e-12 * dt;
         if same(self.op.hht.dt) {
             return Ok(());
@@ -384,7 +389,7 @@ impl Simulation {
         if i >= n {
             return Err(Error::invalid("wheel", format!("wheel index {i} is outside [0, {})", n)));
         }
-        check_range("wheel irregularity", depth_m, -0.1, 0.1)?;
+        check_range("wheel irregularity", depth_m, -INPUT_IRREGULARITY_MAX_M, INPUT_IRREGULARITY_MAX_M)?;
         self.extra_irregularity_m[i] = depth_m;
         Ok(())
     }
@@ -392,14 +397,17 @@ impl Simulation {
     /// Sets the extra depth met by the leading wheel (m); every following wheel meets it again
     /// at the same track position.
     pub fn set_leading_irregularity(&mut self, depth_m: f64) -> Result<()> {
-        check_range("leading irregularity", depth_m, -0.1, 0.1)?;
+        check_range("leading irregularity", depth_m, -INPUT_IRREGULARITY_MAX_M, INPUT_IRREGULARITY_MAX_M)?;
         self.leading_irregularity_m = depth_m;
         Ok(())
     }
 
-    /// Replaces the scenario's irregularity profile (for the following steps).
-    pub fn set_irregularity(&mut self, irregularity: crate::irregularity::Irregularity) {
-        self.model.irregularity = irregularity;
+    /// Replaces the scenario's irregularity profile (for the following steps); returns the old one.
+    pub fn set_irregularity(
+        &mut self,
+        irregularity: crate::irregularity::Irregularity,
+    ) -> crate::irregularity::Irregularity {
+        std::mem::replace(&mut self.model.irregularity, irregularity)
     }
 
     /// Track displacements (free DOFs, rail first: `2 node + {0: deflection, 1: rotation}`).
@@ -433,7 +441,9 @@ impl Simulation {
         Some(start.elapsed().as_secs_f64() / repeats.max(1) as f64)
     }
 
-    /// Advances one time step. Allocates nothing.
+    /// Advances one time step. Allocates nothing. On failure (the contact iteration does not
+    /// converge, or the state is no longer finite: [`Error::Numerical`]) the simulation is left
+    /// exactly as it was before the call.
     pub fn step(&mut self) -> Result<()> {
         let h = self.op.hht;
         let c1 = 1.0 + h.alpha;
@@ -509,13 +519,15 @@ impl Simulation {
                     w.compliance[i * nw + j] += self.op.vehicle_inverse[(di, dj)];
                 }
             }
-            let iterations = solve_contact(&self.law, c1, nw, w, &self.forces).ok_or_else(|| {
-                Error::numerical(format!("the contact iteration did not converge at t = {:.6} s", self.time_s + h.dt))
-            })?;
+            let Some(iterations) = solve_contact(&self.law, c1, nw, w, &self.forces) else {
+                self.abandon_step();
+                let t = self.time_s + h.dt;
+                return Err(Error::numerical(format!("the contact iteration did not converge at t = {t:.6} s")));
+            };
             self.newton_iterations += iterations as u64;
         }
 
-        // Track: response to the new contact forces, then the new velocities and accelerations.
+        // Track and vehicle: response to the new contact forces.
         if let Some((factor, _)) = &mut self.op.track {
             for (p, f) in w.points_new.iter().zip(&w.force) {
                 for (d, s) in p.dofs().iter().zip(&p.shape) {
@@ -524,16 +536,28 @@ impl Simulation {
             }
             w.u_new.copy_from_slice(&w.rhs);
             factor.solve_in_place(&mut w.u_new);
+        }
+        for k in 0..nv {
+            let mut z = w.v_tmp[k];
+            for (wheel, f) in v.wheels.iter().zip(&w.force) {
+                z -= c1 * self.op.vehicle_inverse[(k, wheel.dof.expect("dynamic wheel"))] * f;
+            }
+            w.z_new[k] = z;
+        }
+        // a state that is no longer finite spreads through the solve to every DOF: the rail
+        // under the wheels, the forces and the vehicle tell
+        let track_finite =
+            self.model.track.is_none() || w.points_new.iter().all(|p| p.interpolate(&w.u_new).is_finite());
+        if !(track_finite && w.force.iter().chain(&w.z_new).all(|x| x.is_finite())) {
+            self.abandon_step();
+            let t = self.time_s + h.dt;
+            return Err(Error::numerical(format!("the state is no longer finite at t = {t:.6} s")));
+        }
+        let w = &mut self.work;
+        if self.model.track.is_some() {
             self.track.advance(&h, &w.u_new);
         }
         if nv > 0 {
-            for k in 0..nv {
-                let mut z = w.v_tmp[k];
-                for (wheel, f) in v.wheels.iter().zip(&w.force) {
-                    z -= c1 * self.op.vehicle_inverse[(k, wheel.dof.expect("dynamic wheel"))] * f;
-                }
-                w.z_new[k] = z;
-            }
             self.vehicle.advance(&h, &w.z_new);
         }
 
@@ -547,6 +571,15 @@ impl Simulation {
         self.time_s = self.time_base_s + (self.steps - self.steps_base) as f64 * h.dt;
         self.fill_output();
         Ok(())
+    }
+
+    /// Takes back what a failed [`step`](Self::step) changed before it failed (the track's
+    /// right-hand side and the leading wheel's recorded input): the simulation is as before it.
+    fn abandon_step(&mut self) {
+        if self.model.track.is_some() {
+            std::mem::swap(&mut self.work.rhs, &mut self.work.rhs_next);
+        }
+        self.leading_profile.undo_record();
     }
 
     fn fill_output(&mut self) {
@@ -614,7 +647,10 @@ fn solve_contact(law: &ContactLaw, c1: f64, nw: usize, w: &mut Work, old_forces:
         for i in 0..nw {
             let wf: f64 = (0..nw).map(|j| comp[i * nw + j] * force[j]).sum();
             r[i] = delta[i] - w.delta0[i] + c1 * wf;
-            norm = norm.max(r[i].abs());
+            // a NaN residual must not pass for a small one (f64::max would drop it)
+            if r[i].is_nan() || r[i].abs() > norm {
+                norm = r[i].abs();
+            }
         }
         norm
     };
@@ -648,4 +684,57 @@ fn solve_contact(law: &ContactLaw, c1: f64, nw: usize, w: &mut Work, old_forces:
         }
     }
     (norm <= 1e-10 * scale).then_some(NEWTON_MAX_ITERATIONS)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A step that fails leaves the simulation exactly as before it: the same saved state, and
+    /// the same next steps once the failure's cause is gone.
+    #[test]
+    fn a_step_whose_contact_iteration_fails_changes_nothing() {
+        let mut sim = Simulation::new(&Scenario::default()).unwrap();
+        sim.set_leading_irregularity(1e-3).unwrap();
+        (0..20).for_each(|_| sim.step().unwrap());
+        let before = sim.save_state();
+        let output = sim.output().clone();
+        let mut reference = Simulation::new(&Scenario::default()).unwrap();
+        reference.restore_state(&before).unwrap();
+        // no law a scenario can give fails to converge; this one stands in: it gives no number
+        let nw = sim.forces.len();
+        let good = std::mem::replace(
+            &mut sim.law,
+            ContactLaw::Linear { f0: vec![f64::NAN; nw], delta0: vec![0.0; nw], k: vec![1e9; nw] },
+        );
+        let e = sim.step().unwrap_err();
+        assert!(
+            matches!(e, Error::Numerical(_)) && e.to_string().contains("did not converge at t = 0.031500 s"),
+            "{e}"
+        );
+        assert_eq!(sim.save_state(), before, "the state is as before the step");
+        assert_eq!(sim.output(), &output);
+        sim.law = good;
+        for _ in 0..20 {
+            sim.step().unwrap();
+            reference.step().unwrap();
+        }
+        assert_eq!(sim.save_state(), reference.save_state(), "and it goes on as if nothing happened");
+    }
+
+    /// Forces that need no iteration (a moving load) on a track whose state is no longer finite:
+    /// the step is refused and the state kept.
+    #[test]
+    fn a_step_to_a_state_that_is_not_finite_changes_nothing() {
+        let mut s = Scenario::default();
+        s.train.kind = crate::vehicle::TrainKind::MovingForce;
+        let mut sim = Simulation::new(&s).unwrap();
+        (0..5).for_each(|_| sim.step().unwrap());
+        let far = sim.track.u.len() / 2;
+        sim.track.u[far] = f64::NAN; // as a corrupted state would be
+        let before = sim.save_state();
+        let e = sim.step().unwrap_err();
+        assert!(e.to_string().contains("the state is no longer finite at t = 0.009000 s"), "{e}");
+        assert_eq!(sim.save_state(), before);
+    }
 }

@@ -1,10 +1,46 @@
 //! Saving and restoring a simulation's state to and from bytes (FMU states, the C API).
 
 use super::Simulation;
-use crate::bytes::{ByteReader, ByteWriter};
+use crate::bytes::{ByteReader, ByteWriter, Fingerprint};
+use crate::contact::ContactLaw;
 use crate::error::{Error, Result};
+use crate::limits::{TIME_STEP_MAX_S, TIME_STEP_MIN_S};
+use crate::model::Model;
 
-const MAGIC: u64 = u64::from_le_bytes(*b"DARTSst1");
+/// The format: magic and version (`DARTSst` and a digit), then the model's fingerprint.
+const MAGIC: u64 = u64::from_le_bytes(*b"DARTSst2");
+
+/// What a saved state must be restored into: the track's matrices and ring numbering, the
+/// vehicle's matrices and wheels, the contact law and the HHT parameter (everything but the
+/// irregularity profile and the time step, which may change during a run).
+pub(super) fn fingerprint(model: &Model, law: &ContactLaw, alpha: f64) -> u64 {
+    let mut f = Fingerprint::default();
+    f.add_f64(model.ring_length_m);
+    f.add_f64(alpha);
+    if let Some(t) = &model.track {
+        t.matrices.fingerprint(&mut f);
+        f.add_usizes(t.rail_dofs.as_flattened().iter());
+        f.add_usizes([t.ndof, t.period_elements].iter());
+    }
+    let v = &model.vehicle;
+    for m in [&v.mass, &v.damping, &v.stiffness] {
+        f.add_f64s(m.as_slice().iter());
+    }
+    f.add_f64s(v.gravity_load.as_slice().iter());
+    for w in &v.wheels {
+        f.add_f64s([w.offset_m, w.prescribed_force_n].iter());
+        f.add_u64(w.dof.map_or(u64::MAX, |d| d as u64));
+    }
+    match law {
+        ContactLaw::Hertz { c_h } => f.add_f64(*c_h),
+        ContactLaw::Linear { f0, delta0, k } => {
+            for v in [f0, delta0, k] {
+                f.add_f64s(v.iter());
+            }
+        }
+    }
+    f.value()
+}
 
 impl Simulation {
     /// The complete dynamic state as bytes: time, position, speed, every displacement, velocity
@@ -13,6 +49,7 @@ impl Simulation {
     pub fn save_state(&self) -> Vec<u8> {
         let mut w = ByteWriter::default();
         w.put_u64(MAGIC);
+        w.put_u64(self.fingerprint);
         self.write_shape(&mut w);
         w.put_f64(self.op.hht.dt);
         w.put_f64(self.time_s);
@@ -66,6 +103,7 @@ impl Simulation {
 
     fn state_target(&self) -> StateTarget {
         StateTarget {
+            fingerprint: self.fingerprint,
             track: self.track.clone(),
             vehicle: self.vehicle.clone(),
             rhs: self.work.rhs.clone(),
@@ -80,6 +118,7 @@ impl Simulation {
 /// The restored values, checked before they replace the simulation's.
 #[derive(Default)]
 struct StateTarget {
+    fingerprint: u64,
     dt: f64,
     time_s: f64,
     steps: u64,
@@ -107,8 +146,21 @@ impl StateTarget {
 
     fn read(&mut self, bytes: &[u8]) -> std::result::Result<(), String> {
         let mut r = ByteReader::new(bytes);
-        if r.get_u64()? != MAGIC {
+        let magic = r.get_u64()?.to_le_bytes();
+        if magic[..7] != MAGIC.to_le_bytes()[..7] {
             return Err("these bytes are not a DARTS simulation state".into());
+        }
+        if magic != MAGIC.to_le_bytes() {
+            let (theirs, ours) = (magic[7] as char, MAGIC.to_le_bytes()[7] as char);
+            return Err(format!("the state has format version {theirs}, this version of DARTS reads {ours}"));
+        }
+        let fingerprint = r.get_u64()?;
+        if fingerprint != self.fingerprint {
+            return Err(format!(
+                "the state is of another model (fingerprint {fingerprint:016x}, this simulation's is {:016x}): \
+                 another track, train, contact law or HHT parameter",
+                self.fingerprint
+            ));
         }
         let shape = [r.get_u64()?, r.get_u64()?, r.get_u64()?];
         let mine = [self.track.u.len() as u64, self.vehicle.u.len() as u64, self.forces.len() as u64];
@@ -147,8 +199,12 @@ impl StateTarget {
         }
         self.samples = (0..n).map(|_| Ok((r.get_i64()?, r.get_f64()?))).collect::<std::result::Result<_, String>>()?;
         r.finish().map_err(|_| "the state has trailing bytes".to_string())?;
-        let finite = [self.dt, self.time_s, self.time_base_s, self.position_m, self.speed_m_s, self.leading];
-        if finite.iter().any(|v| !v.is_finite()) || !(1e-6..=0.1).contains(&self.dt) {
+        let scalars = [self.dt, self.time_s, self.time_base_s, self.position_m, self.speed_m_s, self.leading];
+        let motions = [&self.track, &self.vehicle].into_iter().flat_map(|m| [&m.u, &m.v, &m.a]);
+        let vectors = motions.chain([&self.rhs, &self.forces, &self.static_forces, &self.extra]);
+        let samples = self.samples.iter().map(|(_, d)| d);
+        let finite = scalars.iter().chain(vectors.flatten()).chain(samples).all(|v| v.is_finite());
+        if !finite || !(TIME_STEP_MIN_S..=TIME_STEP_MAX_S).contains(&self.dt) {
             return Err("corrupt state (non-finite values)".into());
         }
         Ok(())
