@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="darts" guid="{c29c4877-806e-bab9-c33e-b26543fba549}" description="DARTS vertical vehicle-track interaction: thalys (14 wheels, 5 car bodies) on a 150 m ring track" version="0.1.0" generationTool="darts 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="darts" guid="{367c2b19-5fde-7027-cca6-bcdbc400d841}" description="DARTS vertical vehicle-track interaction: thalys (14 wheels, 5 car bodies) on a 150 m ring track" version="0.1.0" generationTool="darts 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="darts" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -511,79 +511,79 @@
       <Unknown index="95"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="67"/>
-      <Unknown index="68"/>
-      <Unknown index="69"/>
-      <Unknown index="70"/>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="86"/>
-      <Unknown index="87"/>
-      <Unknown index="88"/>
-      <Unknown index="89"/>
-      <Unknown index="90"/>
-      <Unknown index="91"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
+      <Unknown index="9" dependencies="4"/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="12" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="13" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="14" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="15" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="17" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="18" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="19" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="20" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="22" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="23" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="24" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="25" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="27" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="28" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="29" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="30" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="32" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="33" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="34" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="35" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="37" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="38" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="39" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="40" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="42" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="43" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="44" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="45" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="47" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="48" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="49" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="50" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="52" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="53" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="54" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="55" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="57" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="58" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="59" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="60" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="62" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="63" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="64" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="65" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="67" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="68" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="69" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="70" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="72" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="73" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="74" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="75" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="77" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="78" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="79" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="80" dependencies="1 2 4 5 6 8 11 16 21 26 31 36 41 46 51 56 61 66 71 76"/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -98,6 +98,10 @@ pub struct ScalarVariable {
     /// `None` writes no attribute: the standard's default for the causality/variability pair applies.
     pub initial: Option<Initial>,
     pub kind: VariableType,
+    /// For an initial unknown (section 2.2.8): the names of the knowns (inputs, the independent
+    /// variable, variables with initial exact) its value depends on in Initialization Mode;
+    /// `None` writes no `dependencies` attribute: it depends on all of them.
+    pub initial_dependencies: Option<Vec<String>>,
 }
 
 impl ScalarVariable {
@@ -109,7 +113,16 @@ impl ScalarVariable {
         kind: VariableType,
     ) -> Self {
         let name = name.into();
-        ScalarVariable { name, value_reference, description: None, causality, variability, initial: None, kind }
+        ScalarVariable {
+            name,
+            value_reference,
+            description: None,
+            causality,
+            variability,
+            initial: None,
+            kind,
+            initial_dependencies: None,
+        }
     }
 
     pub fn with_description(mut self, description: impl Into<String>) -> Self {
@@ -120,6 +133,19 @@ impl ScalarVariable {
     pub fn with_initial(mut self, initial: Initial) -> Self {
         self.initial = Some(initial);
         self
+    }
+
+    /// The knowns this initial unknown depends on in Initialization Mode (variable names).
+    pub fn with_initial_dependencies<S: Into<String>>(mut self, names: impl IntoIterator<Item = S>) -> Self {
+        self.initial_dependencies = Some(names.into_iter().map(Into::into).collect());
+        self
+    }
+
+    /// Whether the variable is a known of Initialization Mode (may appear in `dependencies` of
+    /// an initial unknown): an input, the independent variable, or a variable with initial exact.
+    pub fn is_initial_known(&self) -> bool {
+        matches!(self.causality, Causality::Input | Causality::Independent)
+            || self.effective_initial() == Some(Initial::Exact)
     }
 
     /// The explicit `initial`, or the default of table 2.2.7 (`None` where `initial` is not allowed).

@@ -14,7 +14,7 @@ use std::ptr::null_mut;
 use super::description::{ModelDescription, ScalarVariable, VariableType};
 use super::instance::{Function, Group, Instance};
 use super::log::{emit, Logger};
-use super::model::FmuModel;
+use super::model::{FmuModel, Value};
 use super::state::State;
 use super::types::*;
 
@@ -69,44 +69,68 @@ pub const GET_STRING_STATUS: Function = f("fmi2GetStringStatus", STATUS);
 // fmi2GetTypesPlatform, fmi2GetVersion: no instance; fmi2Instantiate: no instance yet;
 // fmi2FreeInstance: every state, so that the host can always release an instance.
 
-/// Runs `body` on the instance `c` (NULL or stale: fmi2Error, nothing can be logged).
+/// Runs `body` on the instance `c` (NULL or not a live instance: fmi2Error, nothing can be logged).
+///
+/// # Safety
+/// No other call may be running on the same instance (the standard forbids it).
 unsafe fn with<M: FmuModel>(
     c: fmi2Component,
     function: &Function,
     body: impl FnOnce(&mut Instance<M>) -> Result<fmi2Status, String>,
 ) -> fmi2Status {
-    let run = || match Instance::<M>::from_ptr(c) {
+    // SAFETY: the caller guarantees exclusive access; `from_component` checks that `c` is live.
+    let run = || match unsafe { Instance::<M>::from_component(c) } {
         Some(instance) => instance.call(function, body),
         None => fmi2Error,
     };
     catch_unwind(AssertUnwindSafe(run)).unwrap_or(fmi2Fatal)
 }
 
+/// The `n` elements at `p` (any `p` if `n` is 0; NULL with `n > 0` is refused).
+///
+/// # Safety
+/// A non-NULL `p` points to `n` initialized elements that stay valid and unchanged for `'a`.
 unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Result<&'a [T], String> {
     match (n, p.is_null()) {
         (0, _) => Ok(&[]),
         (_, true) => Err(format!("argument {what} is NULL (n = {n})")),
-        _ => Ok(std::slice::from_raw_parts(p, n)),
+        // SAFETY: non-NULL with n elements, by the caller's promise.
+        _ => Ok(unsafe { std::slice::from_raw_parts(p, n) }),
     }
 }
 
+/// The `n` writable elements at `p` (any `p` if `n` is 0; NULL with `n > 0` is refused).
+///
+/// # Safety
+/// A non-NULL `p` points to `n` elements writable and not otherwise accessed for `'a`.
 unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Result<&'a mut [T], String> {
     match (n, p.is_null()) {
         (0, _) => Ok(&mut []),
         (_, true) => Err(format!("argument {what} is NULL (n = {n})")),
-        _ => Ok(std::slice::from_raw_parts_mut(p, n)),
+        // SAFETY: non-NULL with n elements, by the caller's promise.
+        _ => Ok(unsafe { std::slice::from_raw_parts_mut(p, n) }),
     }
 }
 
+/// The NUL-terminated UTF-8 string at `p` (NULL is refused).
+///
+/// # Safety
+/// A non-NULL `p` points to a NUL-terminated string that stays valid for `'a`.
 unsafe fn string<'a>(p: fmi2String, what: &str) -> Result<&'a str, String> {
     if p.is_null() {
         return Err(format!("argument {what} is NULL"));
     }
-    CStr::from_ptr(p).to_str().map_err(|_| format!("argument {what} is not UTF-8"))
+    // SAFETY: non-NULL and NUL-terminated, by the caller's promise.
+    unsafe { CStr::from_ptr(p) }.to_str().map_err(|_| format!("argument {what} is not UTF-8"))
 }
 
+/// The element `p` points to, to write (NULL is refused).
+///
+/// # Safety
+/// A non-NULL `p` is valid for writes and not otherwise accessed for `'a`.
 unsafe fn out<'a, T>(p: *mut T, what: &str) -> Result<&'a mut T, String> {
-    p.as_mut().ok_or_else(|| format!("argument {what} is NULL"))
+    // SAFETY: by the caller's promise.
+    unsafe { p.as_mut() }.ok_or_else(|| format!("argument {what} is NULL"))
 }
 
 pub fn get_types_platform() -> *const c_char {
@@ -130,7 +154,8 @@ pub unsafe fn instantiate<M: FmuModel>(
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
 ) -> fmi2Component {
-    let Some(functions) = functions.as_ref() else { return null_mut() };
+    // SAFETY: `functions` is NULL or points to the host's callback structure.
+    let Some(functions) = (unsafe { functions.as_ref() }) else { return null_mut() };
     let (Some(callback), environment) = (functions.logger, functions.component_environment) else {
         return null_mut();
     };
@@ -141,17 +166,20 @@ pub unsafe fn instantiate<M: FmuModel>(
         null_mut()
     };
     let result = catch_unwind(AssertUnwindSafe(|| -> Result<fmi2Component, String> {
-        name = CStr::from_ptr(instance_name.as_ref().ok_or("argument instanceName is NULL")?).to_owned();
+        // SAFETY: the strings are NULL or NUL-terminated, as the standard defines them.
+        name = unsafe { string(instance_name, "instanceName") }.map(|s| CString::new(s).expect("no NUL"))?;
         if fmu_type != fmi2CoSimulation {
             return Err(format!("fmuType {fmu_type} is not supported: this FMU is Co-Simulation only"));
         }
-        let guid = string(guid, "fmuGUID")?;
-        let resources = resource_path(resource_location)?;
+        // SAFETY: as above.
+        let guid = unsafe { string(guid, "fmuGUID") }?;
+        // SAFETY: as above.
+        let location = (!resource_location.is_null()).then(|| unsafe { CStr::from_ptr(resource_location) });
+        let resources = resource_path(location)?;
         let description: ModelDescription =
             M::description(resources.as_deref()).map_err(|m| format!("cannot build the model description: {m}"))?;
         let log = Logger::new(callback, environment, name.clone(), &description.log_categories, logging_on != 0);
-        let instance = Instance::<M>::new(description, log, guid, resources)?;
-        Ok(Box::into_raw(Box::new(instance)) as fmi2Component)
+        Ok(Instance::<M>::new(description, log, guid, resources)?.into_component())
     }));
     match result {
         Ok(Ok(c)) => c,
@@ -162,11 +190,9 @@ pub unsafe fn instantiate<M: FmuModel>(
 
 /// The folder of a `file:` URI (`file:///p`, `file://host/p`, `file:/p`; %-escapes decoded) or a
 /// plain path; NULL, empty or another scheme: no resources.
-pub(crate) fn resource_path(location: fmi2String) -> Result<Option<PathBuf>, String> {
-    if location.is_null() {
-        return Ok(None);
-    }
-    let s = unsafe { CStr::from_ptr(location) }.to_str().map_err(|_| "fmuResourceLocation is not UTF-8")?;
+pub(crate) fn resource_path(location: Option<&CStr>) -> Result<Option<PathBuf>, String> {
+    let Some(location) = location else { return Ok(None) };
+    let s = location.to_str().map_err(|_| "fmuResourceLocation is not UTF-8")?;
     let path = if let Some(rest) = s.strip_prefix("file://") {
         &rest[rest.find('/').unwrap_or(rest.len())..]
     } else if let Some(rest) = s.strip_prefix("file:") {
@@ -194,34 +220,39 @@ pub(crate) fn resource_path(location: fmi2String) -> Result<Option<PathBuf>, Str
     Ok(Some(PathBuf::from(path)))
 }
 
-/// `fmi2FreeInstance`: NULL-safe; frees the saved FMU states and the strings too.
+/// `fmi2FreeInstance`: frees the saved FMU states and the strings too; NULL, a freed or a foreign
+/// pointer is ignored.
 ///
 /// # Safety
-/// `c` is NULL or an instance of this model not yet freed.
+/// No other call may be running on the instance.
 pub unsafe fn free_instance<M: FmuModel>(c: fmi2Component) {
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        if let Some(instance) = Instance::<M>::from_ptr(c) {
-            instance.invalidate();
-            drop(Box::from_raw(instance as *mut Instance<M>));
-        }
-    }));
+    // SAFETY: the caller guarantees exclusive access; only a live instance is freed.
+    let _ = catch_unwind(AssertUnwindSafe(|| unsafe { Instance::<M>::free_component(c) }));
 }
 
+// Each function below forwards to `with`: its SAFETY is the caller's promise (the `# Safety`
+// section) that `c` is NULL or a component of this FMU on which no other call runs, and that every
+// non-NULL array or string argument is as FMI 2.0 defines it (`nvr` elements, NUL-terminated).
+
 /// # Safety
-/// Arguments as the standard defines them.
+/// `categories` is NULL or holds `n` strings, as the standard defines them.
 pub unsafe fn set_debug_logging<M: FmuModel>(
     c: fmi2Component,
     on: fmi2Boolean,
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    with::<M>(c, &SET_DEBUG_LOGGING, |inst| {
-        let names = slice(categories, n, "categories[]")?;
-        let names = names.iter().enumerate().map(|(i, &p)| string(p, &format!("categories[{i}]")).map(String::from));
-        let names = names.collect::<Result<Vec<_>, _>>()?;
-        inst.log.set_debug_logging(on != fmi2False, &names)?;
-        Ok(fmi2OK)
-    })
+    // SAFETY: see above.
+    unsafe {
+        with::<M>(c, &SET_DEBUG_LOGGING, |inst| {
+            let names = slice(categories, n, "categories[]")?;
+            let names = names.iter().enumerate();
+            let names = names.map(|(i, &p)| string(p, &format!("categories[{i}]")).map(String::from));
+            let names = names.collect::<Result<Vec<_>, _>>()?;
+            inst.log.set_debug_logging(on != fmi2False, &names)?;
+            Ok(fmi2OK)
+        })
+    }
 }
 
 /// # Safety
@@ -234,41 +265,52 @@ pub unsafe fn setup_experiment<M: FmuModel>(
     stop_defined: fmi2Boolean,
     stop: f64,
 ) -> fmi2Status {
-    with::<M>(c, &SETUP_EXPERIMENT, |inst| {
-        let tolerance = (tolerance_defined != fmi2False).then_some(tolerance);
-        inst.setup_experiment(tolerance, start, (stop_defined != fmi2False).then_some(stop))?;
-        Ok(fmi2OK)
-    })
+    // SAFETY: see above.
+    unsafe {
+        with::<M>(c, &SETUP_EXPERIMENT, |inst| {
+            let tolerance = (tolerance_defined != fmi2False).then_some(tolerance);
+            inst.setup_experiment(tolerance, start, (stop_defined != fmi2False).then_some(stop))?;
+            Ok(fmi2OK)
+        })
+    }
 }
 
 /// # Safety
 /// `c` as the standard defines it.
 pub unsafe fn enter_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, &ENTER_INITIALIZATION_MODE, |inst| {
-        inst.state = State::InitializationMode;
-        Ok(fmi2OK)
-    })
+    // SAFETY: see above.
+    unsafe {
+        with::<M>(c, &ENTER_INITIALIZATION_MODE, |inst| {
+            inst.state = State::InitializationMode;
+            Ok(fmi2OK)
+        })
+    }
 }
 
 /// # Safety
 /// `c` as the standard defines it.
 pub unsafe fn exit_initialization_mode<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, &EXIT_INITIALIZATION_MODE, |inst| inst.exit_initialization().map(|_| fmi2OK))
+    // SAFETY: see above.
+    unsafe { with::<M>(c, &EXIT_INITIALIZATION_MODE, |inst| inst.exit_initialization().map(|_| fmi2OK)) }
 }
 
 /// # Safety
 /// `c` as the standard defines it.
 pub unsafe fn terminate<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, &TERMINATE, |inst| {
-        inst.state = State::Terminated;
-        Ok(fmi2OK)
-    })
+    // SAFETY: see above.
+    unsafe {
+        with::<M>(c, &TERMINATE, |inst| {
+            inst.state = State::Terminated;
+            Ok(fmi2OK)
+        })
+    }
 }
 
 /// # Safety
 /// `c` as the standard defines it.
 pub unsafe fn reset<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, &RESET, |inst| inst.reset().map(|_| fmi2OK))
+    // SAFETY: see above.
+    unsafe { with::<M>(c, &RESET, |inst| inst.reset().map(|_| fmi2OK)) }
 }
 
 fn check_real(_: &ModelDescription, v: &ScalarVariable, x: &f64) -> Result<(), String> {
@@ -292,7 +334,9 @@ fn check_integer(md: &ModelDescription, v: &ScalarVariable, x: &i32) -> Result<(
             Err(format!("{x} is outside [{}, {}]", i.min.unwrap_or(i32::MIN), i.max.unwrap_or(i32::MAX)))
         }
         VariableType::Enumeration { declared_type, .. } if !md.enumeration_items(v).iter().any(|i| i.value == *x) => {
-            Err(format!("{x} is not an item of enumeration `{declared_type}`"))
+            let items: Vec<String> =
+                md.enumeration_items(v).iter().map(|i| format!("{} ({})", i.value, i.name)).collect();
+            Err(format!("{x} is not an item of enumeration `{declared_type}` (items: {})", items.join(", ")))
         }
         _ => Ok(()),
     }
@@ -301,19 +345,25 @@ fn check_integer(md: &ModelDescription, v: &ScalarVariable, x: &i32) -> Result<(
 /// # Safety
 /// Arrays of `nvr` elements as the standard defines them.
 pub unsafe fn get_real<M: FmuModel>(c: fmi2Component, vr: *const u32, nvr: usize, value: *mut f64) -> fmi2Status {
-    with::<M>(c, &GET_REAL, |inst| {
-        let (vr, out) = (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?);
-        inst.get(Group::Real, vr, out, |t| t, |m, vr| m.get_real(vr)).map(|_| fmi2OK)
-    })
+    // SAFETY: see above.
+    unsafe {
+        with::<M>(c, &GET_REAL, |inst| {
+            let (vr, out) = (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?);
+            inst.get(Group::Real, vr, out, |t| t, |m, vr| m.get_real(vr)).map(|_| fmi2OK)
+        })
+    }
 }
 
 /// # Safety
 /// Arrays of `nvr` elements as the standard defines them.
 pub unsafe fn get_integer<M: FmuModel>(c: fmi2Component, vr: *const u32, nvr: usize, value: *mut i32) -> fmi2Status {
-    with::<M>(c, &GET_INTEGER, |inst| {
-        let (vr, out) = (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?);
-        inst.get(Group::Integer, vr, out, |_| 0, |m, vr| m.get_integer(vr)).map(|_| fmi2OK)
-    })
+    // SAFETY: see above.
+    unsafe {
+        with::<M>(c, &GET_INTEGER, |inst| {
+            let (vr, out) = (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?);
+            inst.get(Group::Integer, vr, out, |_| 0, |m, vr| m.get_integer(vr)).map(|_| fmi2OK)
+        })
+    }
 }
 
 /// # Safety
@@ -324,10 +374,14 @@ pub unsafe fn get_boolean<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with::<M>(c, &GET_BOOLEAN, |inst| {
-        let (vr, out) = (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?);
-        inst.get(Group::Boolean, vr, out, |_| 0, |m, vr| m.get_boolean(vr).map(fmi2Boolean::from)).map(|_| fmi2OK)
-    })
+    // SAFETY: see above.
+    unsafe {
+        with::<M>(c, &GET_BOOLEAN, |inst| {
+            let (vr, out) = (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?);
+            let get = |m: &mut M, vr| m.get_boolean(vr).map(fmi2Boolean::from);
+            inst.get(Group::Boolean, vr, out, |_| 0, get).map(|_| fmi2OK)
+        })
+    }
 }
 
 /// The strings stay valid until the next `fmi2GetString` on this instance or its freeing.
@@ -340,33 +394,44 @@ pub unsafe fn get_string<M: FmuModel>(
     nvr: usize,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    with::<M>(c, &GET_STRING, |inst| {
-        let (vr, out) = (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?);
-        let mut strings = vec![String::new(); nvr];
-        inst.get(Group::String, vr, &mut strings, |t| t.to_string(), |m, vr| m.get_string(vr))?;
-        let strings = strings.into_iter().map(|s| CString::new(s).map_err(|_| "a String value contains NUL"));
-        inst.strings = strings.collect::<Result<_, _>>()?;
-        out.iter_mut().zip(&inst.strings).for_each(|(o, s)| *o = s.as_ptr());
-        Ok(fmi2OK)
-    })
+    // SAFETY: see above.
+    unsafe {
+        with::<M>(c, &GET_STRING, |inst| {
+            let (vr, out) = (slice(vr, nvr, "vr[]")?, slice_mut(value, nvr, "value[]")?);
+            let mut strings = vec![String::new(); nvr];
+            inst.get(Group::String, vr, &mut strings, |t| t.to_string(), |m, vr| m.get_string(vr))?;
+            let strings = strings.into_iter().map(|s| CString::new(s).map_err(|_| "a String value contains NUL"));
+            inst.strings = strings.collect::<Result<_, _>>()?;
+            out.iter_mut().zip(&inst.strings).for_each(|(o, s)| *o = s.as_ptr());
+            Ok(fmi2OK)
+        })
+    }
 }
 
 /// # Safety
 /// Arrays of `nvr` elements as the standard defines them.
 pub unsafe fn set_real<M: FmuModel>(c: fmi2Component, vr: *const u32, nvr: usize, value: *const f64) -> fmi2Status {
-    with::<M>(c, &SET_REAL, |inst| {
-        let (vr, values) = (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?);
-        inst.set(Group::Real, vr, values, check_real, |m, vr, x| m.set_real(vr, *x)).map(|_| fmi2OK)
-    })
+    // SAFETY: see above.
+    unsafe {
+        with::<M>(c, &SET_REAL, |inst| {
+            let (vr, values) = (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?);
+            let set = |m: &mut M, vr, x: &f64| m.set_real(vr, *x);
+            inst.set(Group::Real, vr, values, check_real, |x| Value::Real(*x), set).map(|_| fmi2OK)
+        })
+    }
 }
 
 /// # Safety
 /// Arrays of `nvr` elements as the standard defines them.
 pub unsafe fn set_integer<M: FmuModel>(c: fmi2Component, vr: *const u32, nvr: usize, value: *const i32) -> fmi2Status {
-    with::<M>(c, &SET_INTEGER, |inst| {
-        let (vr, values) = (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?);
-        inst.set(Group::Integer, vr, values, check_integer, |m, vr, x| m.set_integer(vr, *x)).map(|_| fmi2OK)
-    })
+    // SAFETY: see above.
+    unsafe {
+        with::<M>(c, &SET_INTEGER, |inst| {
+            let (vr, values) = (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?);
+            let set = |m: &mut M, vr, x: &i32| m.set_integer(vr, *x);
+            inst.set(Group::Integer, vr, values, check_integer, |x| Value::Integer(*x), set).map(|_| fmi2OK)
+        })
+    }
 }
 
 /// # Safety
@@ -377,11 +442,15 @@ pub unsafe fn set_boolean<M: FmuModel>(
     nvr: usize,
     value: *const fmi2Boolean,
 ) -> fmi2Status {
-    with::<M>(c, &SET_BOOLEAN, |inst| {
-        let (vr, values) = (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?);
-        let set = |m: &mut M, vr, x: &fmi2Boolean| m.set_boolean(vr, *x != fmi2False);
-        inst.set(Group::Boolean, vr, values, |_, _, _| Ok(()), set).map(|_| fmi2OK)
-    })
+    // SAFETY: see above.
+    unsafe {
+        with::<M>(c, &SET_BOOLEAN, |inst| {
+            let (vr, values) = (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?);
+            let set = |m: &mut M, vr, x: &fmi2Boolean| m.set_boolean(vr, *x != fmi2False);
+            let value = |x: &fmi2Boolean| Value::Boolean(*x != fmi2False);
+            inst.set(Group::Boolean, vr, values, |_, _, _| Ok(()), |x| value(x), set).map(|_| fmi2OK)
+        })
+    }
 }
 
 /// # Safety
@@ -392,12 +461,16 @@ pub unsafe fn set_string<M: FmuModel>(
     nvr: usize,
     value: *const fmi2String,
 ) -> fmi2Status {
-    with::<M>(c, &SET_STRING, |inst| {
-        let (vr, values) = (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?);
-        let values = values.iter().enumerate().map(|(i, &p)| string(p, &format!("value[{i}]")));
-        let values = values.collect::<Result<Vec<&str>, _>>()?;
-        inst.set(Group::String, vr, &values, |_, _, _| Ok(()), |m, vr, s| m.set_string(vr, s)).map(|_| fmi2OK)
-    })
+    // SAFETY: see above.
+    unsafe {
+        with::<M>(c, &SET_STRING, |inst| {
+            let (vr, values) = (slice(vr, nvr, "vr[]")?, slice(value, nvr, "value[]")?);
+            let values = values.iter().enumerate().map(|(i, &p)| string(p, &format!("value[{i}]")));
+            let values = values.collect::<Result<Vec<&str>, _>>()?;
+            let set = |m: &mut M, vr, s: &&str| m.set_string(vr, s);
+            inst.set(Group::String, vr, &values, |_, _, _| Ok(()), |s| Value::String(s), set).map(|_| fmi2OK)
+        })
+    }
 }
 
 #[path = "export_cs.rs"]

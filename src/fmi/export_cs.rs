@@ -10,11 +10,14 @@ use super::*;
 /// # Safety
 /// Arguments as the standard defines them.
 pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with::<M>(c, &GET_FMU_STATE, |inst| {
-        let state = out(state, "FMUstate")?;
-        *state = inst.get_fmu_state(*state)?;
-        Ok(fmi2OK)
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &GET_FMU_STATE, |inst| {
+            let state = out(state, "FMUstate")?;
+            *state = inst.get_fmu_state(*state)?;
+            Ok(fmi2OK)
+        })
+    }
 }
 
 /// `fmi2SetFMUstate`: restores the model, the time and the state machine state exactly.
@@ -22,12 +25,15 @@ pub unsafe fn get_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUst
 /// # Safety
 /// Arguments as the standard defines them.
 pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    with::<M>(c, &SET_FMU_STATE, |inst| {
-        if state.is_null() {
-            return Err("argument FMUstate is NULL".into());
-        }
-        inst.set_fmu_state(state).map(|_| fmi2OK)
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &SET_FMU_STATE, |inst| {
+            if state.is_null() {
+                return Err("argument FMUstate is NULL".into());
+            }
+            inst.set_fmu_state(state).map(|_| fmi2OK)
+        })
+    }
 }
 
 /// `fmi2FreeFMUstate`: a NULL pointer (or `*state` NULL) is ignored; sets `*state` to NULL.
@@ -35,13 +41,16 @@ pub unsafe fn set_fmu_state<M: FmuModel>(c: fmi2Component, state: fmi2FMUstate) 
 /// # Safety
 /// Arguments as the standard defines them.
 pub unsafe fn free_fmu_state<M: FmuModel>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    with::<M>(c, &FREE_FMU_STATE, |inst| {
-        if let Some(state) = state.as_mut().filter(|s| !s.is_null()) {
-            inst.free_fmu_state(*state)?;
-            *state = null_mut();
-        }
-        Ok(fmi2OK)
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &FREE_FMU_STATE, |inst| {
+            if let Some(state) = state.as_mut().filter(|s| !s.is_null()) {
+                inst.free_fmu_state(*state)?;
+                *state = null_mut();
+            }
+            Ok(fmi2OK)
+        })
+    }
 }
 
 /// # Safety
@@ -51,11 +60,14 @@ pub unsafe fn serialized_fmu_state_size<M: FmuModel>(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    with::<M>(c, &SERIALIZED_FMU_STATE_SIZE, |inst| {
-        let size = out(size, "size")?;
-        *size = inst.serialize_fmu_state(state)?.len();
-        Ok(fmi2OK)
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &SERIALIZED_FMU_STATE_SIZE, |inst| {
+            let size = out(size, "size")?;
+            *size = inst.serialize_fmu_state(state)?.len();
+            Ok(fmi2OK)
+        })
+    }
 }
 
 /// `size` must be the one `fmi2SerializedFMUstateSize` returned.
@@ -68,15 +80,18 @@ pub unsafe fn serialize_fmu_state<M: FmuModel>(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    with::<M>(c, &SERIALIZE_FMU_STATE, |inst| {
-        let data = inst.serialize_fmu_state(state)?;
-        if size != data.len() {
-            return Err(format!("size {size} differs from fmi2SerializedFMUstateSize {}", data.len()));
-        }
-        let buffer = slice_mut(bytes as *mut u8, size, "serializedState[]")?;
-        buffer.copy_from_slice(&data);
-        Ok(fmi2OK)
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &SERIALIZE_FMU_STATE, |inst| {
+            let data = inst.serialize_fmu_state(state)?;
+            if size != data.len() {
+                return Err(format!("size {size} differs from fmi2SerializedFMUstateSize {}", data.len()));
+            }
+            let buffer = slice_mut(bytes as *mut u8, size, "serializedState[]")?;
+            buffer.copy_from_slice(&data);
+            Ok(fmi2OK)
+        })
+    }
 }
 
 /// Validates size, magic, format version and GUID; always returns a new state in `*state`.
@@ -89,11 +104,14 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    with::<M>(c, &DESERIALIZE_FMU_STATE, |inst| {
-        let state = out(state, "FMUstate")?;
-        *state = inst.deserialize_fmu_state(slice(bytes as *const u8, size, "serializedState[]")?)?;
-        Ok(fmi2OK)
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &DESERIALIZE_FMU_STATE, |inst| {
+            let state = out(state, "FMUstate")?;
+            *state = inst.deserialize_fmu_state(slice(bytes as *const u8, size, "serializedState[]")?)?;
+            Ok(fmi2OK)
+        })
+    }
 }
 
 /// Not provided (`providesDirectionalDerivative = false`): fmi2Error.
@@ -101,9 +119,12 @@ pub unsafe fn deserialize_fmu_state<M: FmuModel>(
 /// # Safety
 /// `c` as the standard defines it.
 pub unsafe fn get_directional_derivative<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, &GET_DIRECTIONAL_DERIVATIVE, |_| {
-        Err("directional derivatives are not provided (providesDirectionalDerivative = false)".into())
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &GET_DIRECTIONAL_DERIVATIVE, |_| {
+            Err("directional derivatives are not provided (providesDirectionalDerivative = false)".into())
+        })
+    }
 }
 
 /// Forwards to the model if `canInterpolateInputs` is true and each variable is a continuous input.
@@ -117,11 +138,14 @@ pub unsafe fn set_real_input_derivatives<M: FmuModel>(
     order: *const i32,
     value: *const f64,
 ) -> fmi2Status {
-    with::<M>(c, &SET_REAL_INPUT_DERIVATIVES, |inst| {
-        let (vr, order, value) =
-            (slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice(value, nvr, "value[]")?);
-        inst.set_input_derivatives(vr, order, value).map(|_| fmi2OK)
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &SET_REAL_INPUT_DERIVATIVES, |inst| {
+            let (vr, order, value) =
+                (slice(vr, nvr, "vr[]")?, slice(order, nvr, "order[]")?, slice(value, nvr, "value[]")?);
+            inst.set_input_derivatives(vr, order, value).map(|_| fmi2OK)
+        })
+    }
 }
 
 /// Not provided (`maxOutputDerivativeOrder = 0`): fmi2Error.
@@ -129,9 +153,12 @@ pub unsafe fn set_real_input_derivatives<M: FmuModel>(
 /// # Safety
 /// `c` as the standard defines it.
 pub unsafe fn get_real_output_derivatives<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, &GET_REAL_OUTPUT_DERIVATIVES, |_| {
-        Err("output derivatives are not provided (maxOutputDerivativeOrder = 0)".into())
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &GET_REAL_OUTPUT_DERIVATIVES, |_| {
+            Err("output derivatives are not provided (maxOutputDerivativeOrder = 0)".into())
+        })
+    }
 }
 
 /// `fmi2DoStep` (section 4.2.2), synchronous; `noSetFMUStatePriorToCurrentPoint` is ignored.
@@ -139,7 +166,8 @@ pub unsafe fn get_real_output_derivatives<M: FmuModel>(c: fmi2Component) -> fmi2
 /// # Safety
 /// `c` as the standard defines it.
 pub unsafe fn do_step<M: FmuModel>(c: fmi2Component, t: f64, h: f64, _no_set_prior: fmi2Boolean) -> fmi2Status {
-    with::<M>(c, &DO_STEP, |inst| inst.do_step(t, h).map(|_| fmi2OK))
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe { with::<M>(c, &DO_STEP, |inst| inst.do_step(t, h)) }
 }
 
 /// Steps are synchronous: no state ever allows it (fmi2Error).
@@ -147,7 +175,8 @@ pub unsafe fn do_step<M: FmuModel>(c: fmi2Component, t: f64, h: f64, _no_set_pri
 /// # Safety
 /// `c` as the standard defines it.
 pub unsafe fn cancel_step<M: FmuModel>(c: fmi2Component) -> fmi2Status {
-    with::<M>(c, &CANCEL_STEP, |_| Err("no asynchronous step is running".into()))
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe { with::<M>(c, &CANCEL_STEP, |_| Err("no asynchronous step is running".into())) }
 }
 
 /// A status this FMU cannot provide: fmi2Discard (section 4.2.3), logged in `logStatusDiscard`.
@@ -161,19 +190,20 @@ fn discard<M: FmuModel>(inst: &Instance<M>, function: &Function, kind: fmi2Statu
         _ => return Err(format!("{kind} is not an fmi2StatusKind")),
     };
     let message = format!("{}: {name} is not available (steps are synchronous and never pending)", function.name);
-    if inst.log.enabled("logStatusDiscard") {
-        inst.log.emit(fmi2Discard, "logStatusDiscard", &message);
-    }
+    inst.log.discard(&message);
     Ok(fmi2Discard)
 }
 
 /// # Safety
 /// Arguments as the standard defines them.
 pub unsafe fn get_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
-    with::<M>(c, &GET_STATUS, |inst| {
-        out(value, "value")?;
-        discard(inst, &GET_STATUS, kind)
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &GET_STATUS, |inst| {
+            out(value, "value")?;
+            discard(inst, &GET_STATUS, kind)
+        })
+    }
 }
 
 /// `fmi2LastSuccessfulTime`: the end of the last completed step.
@@ -181,23 +211,29 @@ pub unsafe fn get_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, va
 /// # Safety
 /// Arguments as the standard defines them.
 pub unsafe fn get_real_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut f64) -> fmi2Status {
-    with::<M>(c, &GET_REAL_STATUS, |inst| {
-        let value = out(value, "value")?;
-        if kind == fmi2LastSuccessfulTime {
-            *value = inst.time;
-            return Ok(fmi2OK);
-        }
-        discard(inst, &GET_REAL_STATUS, kind)
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &GET_REAL_STATUS, |inst| {
+            let value = out(value, "value")?;
+            if kind == fmi2LastSuccessfulTime {
+                *value = inst.time;
+                return Ok(fmi2OK);
+            }
+            discard(inst, &GET_REAL_STATUS, kind)
+        })
+    }
 }
 
 /// # Safety
 /// Arguments as the standard defines them.
 pub unsafe fn get_integer_status<M: FmuModel>(c: fmi2Component, kind: fmi2StatusKind, value: *mut i32) -> fmi2Status {
-    with::<M>(c, &GET_INTEGER_STATUS, |inst| {
-        out(value, "value")?;
-        discard(inst, &GET_INTEGER_STATUS, kind)
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &GET_INTEGER_STATUS, |inst| {
+            out(value, "value")?;
+            discard(inst, &GET_INTEGER_STATUS, kind)
+        })
+    }
 }
 
 /// `fmi2Terminated`: always fmi2False (the model never asks to stop).
@@ -209,14 +245,17 @@ pub unsafe fn get_boolean_status<M: FmuModel>(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    with::<M>(c, &GET_BOOLEAN_STATUS, |inst| {
-        let value = out(value, "value")?;
-        if kind == fmi2Terminated {
-            *value = fmi2False;
-            return Ok(fmi2OK);
-        }
-        discard(inst, &GET_BOOLEAN_STATUS, kind)
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &GET_BOOLEAN_STATUS, |inst| {
+            let value = out(value, "value")?;
+            if kind == fmi2Terminated {
+                *value = fmi2False;
+                return Ok(fmi2OK);
+            }
+            discard(inst, &GET_BOOLEAN_STATUS, kind)
+        })
+    }
 }
 
 /// # Safety
@@ -226,8 +265,11 @@ pub unsafe fn get_string_status<M: FmuModel>(
     kind: fmi2StatusKind,
     value: *mut fmi2String,
 ) -> fmi2Status {
-    with::<M>(c, &GET_STRING_STATUS, |inst| {
-        out(value, "value")?;
-        discard(inst, &GET_STRING_STATUS, kind)
-    })
+    // SAFETY: see `export`: the caller keeps the promises of the `# Safety` section.
+    unsafe {
+        with::<M>(c, &GET_STRING_STATUS, |inst| {
+            out(value, "value")?;
+            discard(inst, &GET_STRING_STATUS, kind)
+        })
+    }
 }

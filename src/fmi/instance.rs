@@ -1,6 +1,10 @@
 //! One FMU instance (`fmi2Component`): the model, the state machine of FMI 2.0 section 4.2.4,
 //! the logger, the variable table and the saved FMU states. Safe Rust: `export` turns the C
 //! arguments into slices and strings and calls these methods through `Instance::call`.
+//!
+//! Every call that returns fmi2Error leaves the instance in state error (section 2.1.3): from
+//! there only the functions allowed in that state run, and fmi2SetFMUstate of a state saved
+//! before, or fmi2Reset, brings it back. A refused call changes nothing else.
 
 use std::collections::HashMap;
 use std::ffi::{c_void, CString};
@@ -9,12 +13,10 @@ use std::path::PathBuf;
 
 use super::description::{Causality, Initial, ModelDescription, ScalarVariable, Variability, VariableType};
 use super::log::Logger;
-use super::model::{Experiment, FmuModel};
+use super::model::{Experiment, FmuModel, StepFailure, Value};
+use super::registry;
 use super::state::{Snapshot, State};
 use super::types::*;
-
-/// Marks a live instance, so that a stray pointer is likely rejected.
-const MAGIC: u64 = 0x5253_464d_4932_4349;
 
 /// Relative tolerance on communication points (`fmi2DoStep`, stop time, fixed step size).
 const TIME_TOLERANCE: f64 = 1e-9;
@@ -35,16 +37,20 @@ pub enum Group {
 }
 
 pub struct Instance<M: FmuModel> {
-    magic: u64,
     pub(crate) log: Logger,
     pub(crate) state: State,
     pub(crate) description: ModelDescription,
     pub(crate) guid: String,
+    /// Index into `description.model_variables` of each (group, value reference).
     vars: HashMap<(Group, u32), usize>,
+    /// Per variable: listed under ModelStructure/InitialUnknowns (can be got in Initialization Mode).
+    initial_unknown: Vec<bool>,
     resources: Option<PathBuf>,
     pub(crate) experiment: Experiment,
     pub(crate) time: f64,
     fixed_step: Option<f64>,
+    /// The first error since the instance last left state error (named in later refusals).
+    error_cause: Option<String>,
     /// Boxed: the host holds pointers to them while the vector grows.
     #[allow(clippy::vec_box)]
     snapshots: Vec<Box<Snapshot>>,
@@ -74,59 +80,95 @@ impl<M: FmuModel> Instance<M> {
         };
         let vars = description.model_variables.iter().enumerate();
         let vars = vars.map(|(i, v)| ((group(v), v.value_reference), i)).collect();
+        let mut initial_unknown = vec![false; description.model_variables.len()];
+        for u in description.model_structure().initial_unknowns {
+            initial_unknown[u.index - 1] = true;
+        }
         let model = M::instantiate(resources.as_deref(), &log)?;
         Ok(Instance {
-            magic: MAGIC,
             log,
             state: State::Instantiated,
             description,
             guid: own,
             vars,
+            initial_unknown,
             resources,
             experiment: Experiment::default(),
             time: 0.0,
             fixed_step: None,
+            error_cause: None,
             snapshots: Vec::new(),
             strings: Vec::new(),
             model,
         })
     }
 
-    /// The instance behind `c`, if `c` is non-NULL and looks like a live instance.
+    /// Hands the instance to the host: boxed, and recorded as live.
+    pub(crate) fn into_component(self) -> fmi2Component {
+        let c = Box::into_raw(Box::new(self)) as fmi2Component;
+        registry::insert::<M>(c as usize);
+        c
+    }
+
+    /// The instance behind `c`, if `c` is a live instance of this model (never reads through
+    /// any other pointer).
     ///
     /// # Safety
-    /// `c` must be NULL or a pointer returned by `fmi2Instantiate` of this model and not freed.
-    pub(crate) unsafe fn from_ptr<'a>(c: fmi2Component) -> Option<&'a mut Self> {
-        let instance = (c as *mut Self).as_mut()?;
-        (instance.magic == MAGIC).then_some(instance)
+    /// No other reference to the instance may be in use (the standard forbids concurrent calls
+    /// on one instance).
+    pub(crate) unsafe fn from_component<'a>(c: fmi2Component) -> Option<&'a mut Self> {
+        if !registry::contains::<M>(c as usize) {
+            return None;
+        }
+        // SAFETY: `c` came from `into_component` and was not freed (it is still recorded), so it
+        // points to a live `Instance<M>`; the caller guarantees exclusive access.
+        Some(unsafe { &mut *(c as *mut Self) })
     }
 
-    pub(crate) fn invalidate(&mut self) {
-        self.magic = 0;
+    /// `fmi2FreeInstance`: frees the instance behind `c` if it is a live one; false otherwise.
+    ///
+    /// # Safety
+    /// No reference to the instance may be in use.
+    pub(crate) unsafe fn free_component(c: fmi2Component) -> bool {
+        if !registry::remove::<M>(c as usize) {
+            return false;
+        }
+        // SAFETY: `c` came from `into_component` (Box::into_raw) and was live until just now;
+        // removing it from the registry makes this the only release.
+        drop(unsafe { Box::from_raw(c as *mut Self) });
+        true
     }
 
-    /// Runs `body` if `f` is allowed in the current state; logs errors, catches panics (after a
-    /// panic the instance is in state error, or fatal if it already was in error).
+    /// Runs `body` if `f` is allowed in the current state; logs errors, catches panics. Any
+    /// error puts the instance in state error (a panic in state error: fatal).
     pub(crate) fn call(
         &mut self,
         f: &Function,
         body: impl FnOnce(&mut Self) -> Result<fmi2Status, String>,
     ) -> fmi2Status {
+        self.log.begin(f.name);
         if f.allowed & self.state.bit() == 0 {
             let allowed: Vec<_> = State::ALL.iter().filter(|s| f.allowed & s.bit() != 0).map(|s| s.name()).collect();
-            let message = format!(
+            let mut message = format!(
                 "{} must not be called in state {} (allowed in: {})",
                 f.name,
                 self.state.name(),
                 allowed.join(", ")
             );
-            self.log.error(&message);
+            if let (State::Error, Some(cause)) = (self.state, &self.error_cause) {
+                message += &format!(
+                    "; the instance is in state error since `{cause}`: fmi2SetFMUstate of a state saved \
+                     before, or fmi2Reset, brings it back"
+                );
+            }
+            self.fail(message);
             return fmi2Error;
         }
         match catch_unwind(AssertUnwindSafe(|| body(&mut *self))) {
+            Ok(Ok(status)) if status == fmi2OK && self.log.warned() => fmi2Warning,
             Ok(Ok(status)) => status,
             Ok(Err(message)) => {
-                self.log.error(&format!("{}: {message}", f.name));
+                self.fail(format!("{}: {message}", f.name));
                 fmi2Error
             }
             Err(payload) => {
@@ -138,17 +180,28 @@ impl<M: FmuModel> Instance<M> {
                     self.log.fatal(&message);
                     fmi2Fatal
                 } else {
-                    self.state = State::Error;
-                    self.log.error(&message);
+                    self.fail(message);
                     fmi2Error
                 }
             }
         }
     }
 
-    /// Runs a model operation whose failure leaves the model inconsistent: Err -> state error.
-    fn failing(&mut self, op: impl FnOnce(&mut M, &Logger) -> Result<(), String>) -> Result<(), String> {
-        op(&mut self.model, &self.log).inspect_err(|_| self.state = State::Error)
+    /// Logs `message` as an error and enters state error (section 2.1.3; fatal stays fatal).
+    fn fail(&mut self, message: String) {
+        self.log.error(&message);
+        if !matches!(self.state, State::Error | State::Fatal) {
+            self.error_cause = Some(message);
+            self.state = State::Error;
+        }
+    }
+
+    /// Leaves state error for `state` (after fmi2Reset or fmi2SetFMUstate).
+    fn enter(&mut self, state: State) {
+        self.state = state;
+        if state != State::Error {
+            self.error_cause = None;
+        }
     }
 
     pub(crate) fn setup_experiment(
@@ -158,10 +211,13 @@ impl<M: FmuModel> Instance<M> {
         stop: Option<f64>,
     ) -> Result<(), String> {
         if !start.is_finite() || stop.is_some_and(|s| !(s.is_finite() && s >= start)) {
-            return Err(format!("startTime {start} must be finite and stopTime {stop:?} finite and >= startTime"));
+            return Err(format!(
+                "startTime {start} must be finite and stopTime {} finite and >= startTime",
+                stop.map_or("(undefined)".into(), |s| s.to_string())
+            ));
         }
-        if tolerance.is_some_and(|t| !(t.is_finite() && t > 0.0)) {
-            return Err(format!("tolerance {tolerance:?} must be finite and positive"));
+        if let Some(t) = tolerance.filter(|t| !(t.is_finite() && *t > 0.0)) {
+            return Err(format!("tolerance {t} must be finite and positive"));
         }
         self.experiment = Experiment { start_time: start, stop_time: stop, tolerance };
         self.time = start;
@@ -169,17 +225,15 @@ impl<M: FmuModel> Instance<M> {
     }
 
     pub(crate) fn exit_initialization(&mut self) -> Result<(), String> {
-        let experiment = self.experiment;
-        self.failing(|m, log| m.exit_initialization(&experiment, log))?;
+        self.model.exit_initialization(&self.experiment, &self.log)?;
         self.state = State::StepComplete;
         Ok(())
     }
 
     /// `fmi2Reset`: a fresh model, as after `fmi2Instantiate`; saved FMU states stay valid.
     pub(crate) fn reset(&mut self) -> Result<(), String> {
-        let model = M::instantiate(self.resources.as_deref(), &self.log).inspect_err(|_| self.state = State::Error)?;
-        self.model = model;
-        self.state = State::Instantiated;
+        self.model = M::instantiate(self.resources.as_deref(), &self.log)?;
+        self.enter(State::Instantiated);
         self.experiment = Experiment::default();
         self.time = 0.0;
         self.fixed_step = None;
@@ -187,7 +241,9 @@ impl<M: FmuModel> Instance<M> {
         Ok(())
     }
 
-    pub(crate) fn do_step(&mut self, t: f64, h: f64) -> Result<(), String> {
+    /// `fmi2DoStep`: fmi2OK at `t + h`, or fmi2Discard (state stepFailed) at the last time the
+    /// model reached.
+    pub(crate) fn do_step(&mut self, t: f64, h: f64) -> Result<fmi2Status, String> {
         let close = |a: f64, b: f64| (a - b).abs() <= TIME_TOLERANCE * a.abs().max(b.abs()).max(1.0);
         if !t.is_finite() || !close(t, self.time) {
             return Err(format!("currentCommunicationPoint {t} differs from the FMU's time {}", self.time));
@@ -205,20 +261,34 @@ impl<M: FmuModel> Instance<M> {
                 Some(fixed) if !close(h, fixed) => {
                     return Err(format!(
                         "communicationStepSize {h} differs from the first one, {fixed}, and \
-                                        canHandleVariableCommunicationStepSize is false"
+                         canHandleVariableCommunicationStepSize is false"
                     ));
                 }
                 _ => self.fixed_step = Some(h),
             }
         }
-        self.failing(|m, log| m.do_step(t, h, log))?;
-        self.time = t + h;
-        Ok(())
+        match self.model.do_step(t, h, &self.log) {
+            Ok(()) => {
+                self.time = t + h;
+                Ok(fmi2OK)
+            }
+            Err(StepFailure::Discard { reached_time, message }) => {
+                self.time = if reached_time.is_finite() { reached_time.clamp(t, t + h) } else { t };
+                self.state = State::StepFailed;
+                self.log.discard(&format!(
+                    "fmi2DoStep: {message}; the last successful time is {} s (fmi2GetRealStatus with \
+                     fmi2LastSuccessfulTime): roll back with fmi2SetFMUstate or terminate",
+                    self.time
+                ));
+                Ok(fmi2Discard)
+            }
+            Err(StepFailure::Error(message)) => Err(message),
+        }
     }
 
-    fn variable(&self, group: Group, vr: u32) -> Result<&ScalarVariable, String> {
+    fn variable(&self, group: Group, vr: u32) -> Result<(usize, &ScalarVariable), String> {
         match self.vars.get(&(group, vr)) {
-            Some(&i) => Ok(&self.description.model_variables[i]),
+            Some(&i) => Ok((i, &self.description.model_variables[i])),
             None => Err(format!("no {group:?} variable has value reference {vr}")),
         }
     }
@@ -233,13 +303,14 @@ impl<M: FmuModel> Instance<M> {
         mut get: impl FnMut(&mut M, u32) -> Result<T, String>,
     ) -> Result<(), String> {
         for (&vr, o) in vrs.iter().zip(out) {
-            let v = self.variable(group, vr)?;
+            let (index, v) = self.variable(group, vr)?;
             let calculated =
                 matches!(v.causality, Causality::Output | Causality::CalculatedParameter | Causality::Local)
                     && v.effective_initial() != Some(Initial::Exact);
-            if self.state == State::InitializationMode && calculated && !M::CALCULATED_IN_INITIALIZATION_MODE {
+            if self.state == State::InitializationMode && calculated && !self.initial_unknown[index] {
                 return Err(format!(
-                    "variable `{}` is calculated: it can be got after fmi2ExitInitializationMode",
+                    "variable `{}` is calculated and no initial unknown: it can be got after \
+                     fmi2ExitInitializationMode",
                     v.name
                 ));
             }
@@ -247,23 +318,27 @@ impl<M: FmuModel> Instance<M> {
                 *o = time(self.time);
                 continue;
             }
-            let name = v.name.clone();
-            *o = get(&mut self.model, vr).map_err(|m| format!("variable `{name}`: {m}"))?;
+            match get(&mut self.model, vr) {
+                Ok(value) => *o = value,
+                Err(m) => return Err(format!("variable `{}`: {m}", self.description.model_variables[index].name)),
+            }
         }
         Ok(())
     }
 
-    /// Sets `vrs` to `values` (same length): every variable and value is checked first, then set.
+    /// Sets `vrs` to `values` (same length): every variable and value is checked by the layer
+    /// (`check`) and by the model ([`FmuModel::check`]) first, then all are set.
     pub(crate) fn set<T>(
         &mut self,
         group: Group,
         vrs: &[u32],
         values: &[T],
         check: impl Fn(&ModelDescription, &ScalarVariable, &T) -> Result<(), String>,
+        value: impl Fn(&T) -> Value<'_>,
         mut set: impl FnMut(&mut M, u32, &T) -> Result<(), String>,
     ) -> Result<(), String> {
-        for (&vr, value) in vrs.iter().zip(values) {
-            let v = self.variable(group, vr)?;
+        for (&vr, x) in vrs.iter().zip(values) {
+            let (_, v) = self.variable(group, vr)?;
             let state = self.state;
             let settable = match (v.causality, v.variability) {
                 (_, Variability::Constant) => false,
@@ -284,11 +359,13 @@ impl<M: FmuModel> Instance<M> {
                     state.name()
                 ));
             }
-            check(&self.description, v, value).map_err(|m| format!("variable `{}`: {m}", v.name))?;
+            check(&self.description, v, x).map_err(|m| format!("variable `{}`: {m}", v.name))?;
+            self.model.check(vr, value(x)).map_err(|m| format!("variable `{}`: {m}", v.name))?;
         }
-        for (&vr, value) in vrs.iter().zip(values) {
-            let name = self.variable(group, vr)?.name.clone();
-            set(&mut self.model, vr, value).map_err(|m| format!("variable `{name}`: {m}"))?;
+        for (&vr, x) in vrs.iter().zip(values) {
+            if let Err(m) = set(&mut self.model, vr, x) {
+                return Err(format!("variable `{}`: {m}", self.variable(group, vr)?.1.name));
+            }
         }
         Ok(())
     }
@@ -298,7 +375,7 @@ impl<M: FmuModel> Instance<M> {
             return Err("this FMU cannot interpolate inputs (canInterpolateInputs = false)".into());
         }
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
-            let v = self.variable(Group::Real, vr)?;
+            let (_, v) = self.variable(Group::Real, vr)?;
             if v.causality != Causality::Input || v.variability != Variability::Continuous {
                 return Err(format!("variable `{}` is no continuous Real input", v.name));
             }
@@ -310,8 +387,9 @@ impl<M: FmuModel> Instance<M> {
             }
         }
         for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
-            let name = self.variable(Group::Real, vr)?.name.clone();
-            self.model.set_real_input_derivative(vr, order, value).map_err(|m| format!("variable `{name}`: {m}"))?;
+            if let Err(m) = self.model.set_real_input_derivative(vr, order, value) {
+                return Err(format!("variable `{}`: {m}", self.variable(Group::Real, vr)?.1.name));
+            }
         }
         Ok(())
     }
@@ -348,10 +426,14 @@ impl<M: FmuModel> Instance<M> {
         Ok(self.snapshot_ptr(i))
     }
 
+    /// `fmi2SetFMUstate`: the model and the layer's state as saved; also the way out of state
+    /// error and stepFailed.
     pub(crate) fn set_fmu_state(&mut self, p: fmi2FMUstate) -> Result<(), String> {
-        let s = (*self.snapshots[self.snapshot_index(p)?]).clone();
-        self.failing(|m, _| m.deserialize_state(&s.model))?;
-        (self.state, self.time, self.experiment, self.fixed_step) = (s.state, s.time, s.experiment, s.fixed_step);
+        let s = &self.snapshots[self.snapshot_index(p)?];
+        self.model.deserialize_state(&s.model)?;
+        (self.time, self.experiment, self.fixed_step) = (s.time, s.experiment, s.fixed_step);
+        let state = s.state;
+        self.enter(state);
         Ok(())
     }
 

@@ -1,13 +1,21 @@
 //! Logging through the host's `fmi2CallbackLogger` (FMI 2.0 sections 2.1.5 and 2.2.4).
 //!
-//! Each category of the description is on or off (`fmi2SetDebugLogging`, `loggingOn` of
-//! `fmi2Instantiate`); `logAll` turns every category on. Errors and fatal errors are always logged.
-//! The message is passed as the argument of a `"%s"` format, never as the format itself.
+//! Each category of the description is on or off. The debug categories start as `loggingOn` of
+//! `fmi2Instantiate` says; the status categories (`logStatusWarning`, `logStatusDiscard`,
+//! `logStatusError`, `logStatusFatal`) start on, because a master that receives fmi2Warning or
+//! fmi2Discard expects the logger to have been told why (section 2.1.3). `fmi2SetDebugLogging`
+//! switches any of them; `logAll` turns every category on. Errors and fatal errors are always
+//! logged. Every message of the model names the FMI function it was called from. The message is
+//! passed as the argument of a `"%s"` format, never as the format itself.
 
+use std::cell::Cell;
 use std::ffi::{c_void, CString};
 
 use super::description::LogCategory;
 use super::types::*;
+
+/// The categories that report a status rather than debug details; on from the start.
+const STATUS_CATEGORIES: [&str; 4] = ["logStatusWarning", "logStatusDiscard", "logStatusError", "logStatusFatal"];
 
 /// The logger of one instance, handed to the model by reference.
 pub struct Logger {
@@ -16,6 +24,10 @@ pub struct Logger {
     instance_name: CString,
     categories: Vec<String>,
     enabled: Vec<bool>,
+    /// The FMI function being run (messages start with it).
+    function: Cell<&'static str>,
+    /// Whether the model warned during the current call (the call returns fmi2Warning).
+    warned: Cell<bool>,
 }
 
 impl Logger {
@@ -27,8 +39,9 @@ impl Logger {
         logging_on: bool,
     ) -> Self {
         let categories: Vec<String> = categories.iter().map(|c| c.name.clone()).collect();
-        let enabled = vec![logging_on; categories.len()];
-        Logger { callback, environment, instance_name, categories, enabled }
+        let enabled = categories.iter().map(|c| logging_on || STATUS_CATEGORIES.contains(&c.as_str())).collect();
+        let (function, warned) = (Cell::new("fmi2Instantiate"), Cell::new(false));
+        Logger { callback, environment, instance_name, categories, enabled, function, warned }
     }
 
     /// Whether messages of `category` reach the host (lets a model skip formatting them).
@@ -44,10 +57,19 @@ impl Logger {
         }
     }
 
-    /// A warning (category `logStatusWarning`), if enabled.
+    /// A value was clipped or adjusted: the current call returns fmi2Warning, and the message goes
+    /// to `logStatusWarning` (if enabled).
     pub fn warning(&self, message: &str) {
+        self.warned.set(true);
         if self.enabled("logStatusWarning") {
             self.emit(fmi2Warning, "logStatusWarning", message);
+        }
+    }
+
+    /// The reason of an fmi2Discard, in `logStatusDiscard` (if enabled).
+    pub(crate) fn discard(&self, message: &str) {
+        if self.enabled("logStatusDiscard") {
+            self.emit(fmi2Discard, "logStatusDiscard", message);
         }
     }
 
@@ -59,6 +81,17 @@ impl Logger {
     /// A fatal error (category `logStatusFatal`): always logged.
     pub(crate) fn fatal(&self, message: &str) {
         self.emit(fmi2Fatal, "logStatusFatal", message);
+    }
+
+    /// Starts a call of the FMI function `name`: its messages name it, no warning yet.
+    pub(crate) fn begin(&self, name: &'static str) {
+        self.function.set(name);
+        self.warned.set(false);
+    }
+
+    /// Whether the model warned since [`begin`](Self::begin).
+    pub(crate) fn warned(&self) -> bool {
+        self.warned.get()
     }
 
     /// `fmi2SetDebugLogging`: no categories switches all; unknown names are rejected before any change.
@@ -80,8 +113,11 @@ impl Logger {
         Ok(())
     }
 
+    /// Sends `message`, prefixed with the current function's name unless it already starts with it.
     pub(crate) fn emit(&self, status: fmi2Status, category: &str, message: &str) {
-        emit(Some(self.callback), self.environment, &self.instance_name, status, category, message);
+        let function = self.function.get();
+        let text = if message.starts_with(function) { message.to_string() } else { format!("{function}: {message}") };
+        emit(Some(self.callback), self.environment, &self.instance_name, status, category, &text);
     }
 }
 

@@ -3,7 +3,7 @@
 //! The model implements [`FmuModel`] and provides its [`ModelDescription`]; the layer writes
 //! `modelDescription.xml` with its GUID ([`ModelDescription::to_xml`]), runs the state machine of
 //! the standard (FMI 2.0, section 4.2.4), checks every argument against the description and
-//! handles logging, FMU states and panics. One `export_fmi2!(MyModel);` in the cdylib defines the
+//! handles logging, FMU states and panics; any fmi2Error leaves the instance in state error. One `export_fmi2!(MyModel);` in the cdylib defines the
 //! C entry points. No global state: instances are independent and may live in different threads.
 
 pub mod description;
@@ -12,6 +12,7 @@ pub mod instance;
 pub mod log;
 mod macros;
 pub mod model;
+mod registry;
 pub mod state;
 pub mod types;
 mod validate;
@@ -19,9 +20,9 @@ mod xml;
 
 pub use description::*;
 pub use log::Logger;
-pub use model::{Experiment, FmuModel};
+pub use model::{Experiment, FmuModel, StepFailure, Value};
 pub use state::{StateReader, StateWriter};
-pub use xml::ModelStructure;
+pub use xml::{ModelStructure, Unknown};
 
 #[cfg(test)]
 mod tests;

@@ -76,6 +76,23 @@ pub(crate) fn validate(md: &ModelDescription) -> Result<(), String> {
             return Err(format!("variable `{}`: {group} value reference {} is used twice", v.name, v.value_reference));
         }
     }
+    let initial_unknowns: HashSet<usize> = md.model_structure().initial_unknowns.iter().map(|u| u.index).collect();
+    for (i, v) in md.model_variables.iter().enumerate() {
+        let Some(names) = &v.initial_dependencies else { continue };
+        if !initial_unknowns.contains(&(i + 1)) {
+            return Err(format!("variable `{}` has initial dependencies but is no initial unknown", v.name));
+        }
+        for name in names {
+            let known = md.model_variables.iter().find(|k| &k.name == name);
+            if !known.is_some_and(ScalarVariable::is_initial_known) {
+                return Err(format!(
+                    "variable `{}`: initial dependency `{name}` is no input, independent variable or \
+                     variable with initial exact",
+                    v.name
+                ));
+            }
+        }
+    }
     let independents = md.model_variables.iter().filter(|v| v.causality == Causality::Independent).count();
     if independents > 1 {
         return Err("more than one variable has causality independent".into());

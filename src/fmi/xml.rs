@@ -16,9 +16,16 @@ pub struct ModelStructure {
     /// Every Real with a `derivative` attribute (a state derivative).
     pub derivatives: Vec<usize>,
     /// Outputs with initial approx/calculated, calculatedParameters, and states and state
-    /// derivatives with initial approx/calculated (section 2.2.8, CS). No `dependencies` attribute:
-    /// each depends on all knowns.
-    pub initial_unknowns: Vec<usize>,
+    /// derivatives with initial approx/calculated (section 2.2.8, CS).
+    pub initial_unknowns: Vec<Unknown>,
+}
+
+/// An `<Unknown>` of `<InitialUnknowns>`: its index and, if the variable declares them, the
+/// indices of the knowns it depends on (`None`: all knowns; no `dependenciesKind`, i.e. dependent).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Unknown {
+    pub index: usize,
+    pub dependencies: Option<Vec<usize>>,
 }
 
 impl ModelDescription {
@@ -45,8 +52,19 @@ impl ModelDescription {
                     v.causality == Causality::CalculatedParameter
                         || (calculated(v) && (v.causality == Causality::Output || state_or_derivative))
                 })
+                .map(|index| Unknown { index, dependencies: self.dependency_indices(&vars[index - 1]) })
                 .collect(),
         }
+    }
+
+    /// The ascending indices of `v`'s initial dependencies (unknown names are left out here and
+    /// refused by `validate`).
+    fn dependency_indices(&self, v: &ScalarVariable) -> Option<Vec<usize>> {
+        let names = v.initial_dependencies.as_ref()?;
+        let mut indices: Vec<usize> = names.iter().filter_map(|n| self.index_of(n)).collect();
+        indices.sort_unstable();
+        indices.dedup();
+        Some(indices)
     }
 
     /// The GUID: changes whenever anything in the description changes.
@@ -191,13 +209,19 @@ impl ModelDescription {
         x.close("ModelVariables");
         let ms = self.model_structure();
         x.open("ModelStructure", &[]);
-        for (name, list) in
-            [("Outputs", &ms.outputs), ("Derivatives", &ms.derivatives), ("InitialUnknowns", &ms.initial_unknowns)]
-        {
+        let plain = |list: &[usize]| list.iter().map(|&index| Unknown { index, dependencies: None }).collect();
+        let lists: [(&str, Vec<Unknown>); 3] = [
+            ("Outputs", plain(&ms.outputs)),
+            ("Derivatives", plain(&ms.derivatives)),
+            ("InitialUnknowns", ms.initial_unknowns),
+        ];
+        for (name, list) in lists {
             if !list.is_empty() {
                 x.open(name, &[]);
-                for i in list {
-                    x.empty("Unknown", &[("index", Some(i.to_string()))]);
+                for u in list {
+                    let dependencies =
+                        u.dependencies.map(|d| d.iter().map(usize::to_string).collect::<Vec<_>>().join(" "));
+                    x.empty("Unknown", &[("index", Some(u.index.to_string())), ("dependencies", dependencies)]);
                 }
                 x.close(name);
             }

@@ -2,6 +2,13 @@
 //! (`resources/scenario.toml`) fixes its wheels and car bodies; parameters, inputs and outputs
 //! are those of [`variables::Var`]. The generic FMI layer ([`crate::fmi`]) owns the state
 //! machine and the checks; this module only translates.
+//!
+//! Before `fmi2ExitInitializationMode` the outputs are those of the static state for the
+//! parameters and inputs set so far: it is solved when an output is first got in Initialization
+//! Mode and again after a parameter or input changed, and exiting keeps it. A step that cannot be
+//! completed (the contact iteration does not converge, the state is no longer finite) ends at the
+//! last internal step that succeeded (fmi2Discard); an input extrapolated with its derivative
+//! beyond its range is clipped with a warning.
 
 pub mod package;
 pub mod variables;
@@ -9,9 +16,11 @@ pub mod variables;
 use std::path::{Path, PathBuf};
 
 use crate::contact::ContactLawKind;
+use crate::error::Error;
 use crate::fmi::description::{CoSimulation, DefaultExperiment, LogCategory, ModelDescription};
-use crate::fmi::{Experiment, FmuModel, Logger, StateReader, StateWriter};
+use crate::fmi::{Experiment, FmuModel, Logger, StateReader, StateWriter, StepFailure, Value};
 use crate::irregularity::{Irregularity, IrregularitySpec};
+use crate::limits::{INPUT_IRREGULARITY_MAX_M, MAX_INTERNAL_STEPS_PER_CALL, SPEED_MAX_M_S};
 use crate::scenario::{effective_time_step, Scenario};
 use crate::solver::Simulation;
 use crate::track::TrackKind;
@@ -44,6 +53,10 @@ fn track_kind(value: i32) -> Option<TrackKind> {
     TrackKind::from_name(&name.replace('_', "-"))
 }
 
+/// The format of [`DartsFmu`]'s serialized state (inside the FMI layer's, which carries the GUID).
+const STATE_MAGIC: &[u8; 8] = b"DARTSfmu";
+const STATE_VERSION: u32 = 2;
+
 /// The first (1 - cos) component of a scenario: the FMU's tunable built-in shape.
 fn builtin_cosine(s: &Scenario) -> (f64, f64) {
     s.first_cosine().map_or((0.0, 12.5), |(wavelength, amplitude)| (amplitude, wavelength))
@@ -66,6 +79,7 @@ pub fn description_for(s: &Scenario) -> Result<ModelDescription, String> {
     let (wheels, carbodies) = (vehicle.wheels.len(), vehicle.carbodies.len());
     let (amplitude_m, wavelength_m) = builtin_cosine(s);
     let starts = Starts {
+        wheels,
         track: track_value(s.track.kind)?,
         contact: match s.contact.law {
             ContactLawKind::Hertz => CONTACT_ITEMS[0].0,
@@ -126,12 +140,43 @@ pub struct DartsFmu {
     leading_derivative: f64,
     wheel_derivative: Vec<f64>,
     wheel_irregularity_m: Vec<f64>,
-    /// Parameters the master set before initialization (they override a `scenario` file).
+    /// Variables the master set before initialization (they override a `scenario` file).
     set_by_master: Vec<Var>,
-    /// The running scenario (after initialization).
+    /// The running scenario (after initialization; before it, the packaged one or the last
+    /// resolved for the initial state).
     scenario: Scenario,
+    /// The running simulation (after initialization).
     sim: Option<Simulation>,
+    /// Before initialization: the initial state for the values set so far, once asked for.
+    initial: Option<InitialState>,
     start_time: f64,
+}
+
+/// The static state before `fmi2ExitInitializationMode`, kept until a parameter or input changes.
+struct InitialState {
+    sim: Simulation,
+    /// The current inputs are applied and the static state solved for them.
+    settled: bool,
+    /// The last static solution had non-zero irregularity inputs (a later zero needs a new one).
+    settled_with_inputs: bool,
+}
+
+/// The scenario that the parameters and a `scenario` file give, and the parameters' values in it.
+struct Resolved {
+    scenario: Scenario,
+    track: TrackKind,
+    contact: ContactLawKind,
+    time_step_s: f64,
+    speed_m_s: f64,
+    amplitude_m: f64,
+    wavelength_m: f64,
+}
+
+fn numerical_is_discard(e: Error, reached_time: f64) -> StepFailure {
+    match e {
+        Error::Numerical(_) => StepFailure::Discard { reached_time, message: e.to_string() },
+        e => StepFailure::Error(e.to_string()),
+    }
 }
 
 impl DartsFmu {
@@ -140,22 +185,10 @@ impl DartsFmu {
             .ok_or_else(|| format!("unknown value reference {vr}"))
     }
 
-    /// The variable the master sets; before initialization it is noted as set by the master.
-    fn master_sets(&mut self, vr: u32) -> Result<Var, String> {
-        let var = self.var(vr)?;
-        if self.sim.is_none() && !self.set_by_master.contains(&var) {
-            self.set_by_master.push(var);
-        }
-        Ok(var)
-    }
-
-    fn sim(&self) -> Result<&Simulation, String> {
-        self.sim.as_ref().ok_or_else(|| "the model is not initialized".to_string())
-    }
-
     /// The scenario with the parameters applied: the packaged scenario with every parameter, or
     /// a `scenario` file with the parameters the master set (the others take the file's values).
-    fn build_scenario(&mut self) -> Result<Scenario, String> {
+    /// Changes nothing.
+    fn resolve(&self) -> Result<Resolved, String> {
         let from_file = self.scenario_file != SCENARIO_FILE;
         let mut s = if from_file {
             let p = Path::new(&self.scenario_file);
@@ -180,44 +213,120 @@ impl DartsFmu {
             self.base.clone()
         };
         let set = |v: Var| !from_file || self.set_by_master.contains(&v);
+        if set(Var::Track) {
+            s.track.kind = self.track;
+        }
+        if set(Var::Contact) {
+            s.contact.law = self.contact;
+        }
+        if set(Var::TimeStep) {
+            s.solver.time_step_s = self.time_step_s;
+        }
+        if set(Var::Speed) {
+            s.run.speed_m_s = self.speed_m_s;
+        }
         let (file_amplitude, file_wavelength) = builtin_cosine(&s);
-        let (apply_track, apply_contact, apply_dt, apply_speed) =
-            (set(Var::Track), set(Var::Contact), set(Var::TimeStep), set(Var::Speed));
-        let (apply_amplitude, apply_wavelength) = (set(Var::Amplitude), set(Var::Wavelength));
-        take(apply_track, &mut self.track, &mut s.track.kind);
-        take(apply_contact, &mut self.contact, &mut s.contact.law);
-        take(apply_dt, &mut self.time_step_s, &mut s.solver.time_step_s);
-        take(apply_speed, &mut self.speed_m_s, &mut s.run.speed_m_s);
-        if !apply_amplitude {
-            self.amplitude_m = file_amplitude;
+        let amplitude_m = if set(Var::Amplitude) { self.amplitude_m } else { file_amplitude };
+        let wavelength_m = if set(Var::Wavelength) { self.wavelength_m } else { file_wavelength };
+        if set(Var::Wavelength) {
+            check_wavelength(s.track.length_m, wavelength_m)?;
         }
-        if !apply_wavelength {
-            self.wavelength_m = file_wavelength;
-        }
-        s.irregularity = with_cosine(&s, self.amplitude_m, self.wavelength_m);
+        s.irregularity = with_cosine(&s, amplitude_m, wavelength_m);
         s.validate_run().map_err(|e| e.to_string())?;
-        Ok(s)
+        Ok(Resolved {
+            track: s.track.kind,
+            contact: s.contact.law,
+            time_step_s: s.solver.time_step_s,
+            speed_m_s: s.run.speed_m_s,
+            amplitude_m,
+            wavelength_m,
+            scenario: s,
+        })
     }
 
-    /// Rebuilds the irregularity after a tunable parameter changed.
-    fn retune(&mut self) -> Result<(), String> {
-        if let Some(sim) = &mut self.sim {
-            let specs = with_cosine(&self.scenario, self.amplitude_m, self.wavelength_m);
-            let irr = Irregularity::build(&specs, self.scenario.track.length_m, &self.scenario.base_dir)
-                .map_err(|e| e.to_string().replace("irregularity[0].", "irregularity."))?;
-            self.scenario.irregularity = specs;
-            sim.set_irregularity(irr);
+    /// Takes the resolved values: the parameters a file gave are reported from now on.
+    fn adopt(&mut self, r: Resolved) {
+        (self.track, self.contact, self.time_step_s, self.speed_m_s) = (r.track, r.contact, r.time_step_s, r.speed_m_s);
+        (self.amplitude_m, self.wavelength_m) = (r.amplitude_m, r.wavelength_m);
+        self.scenario = r.scenario;
+    }
+
+    fn any_irregularity_input(&self) -> bool {
+        self.leading_m != 0.0 || self.wheel_irregularity_m.iter().any(|&r| r != 0.0)
+    }
+
+    /// Gives the simulation the speed and irregularity inputs set so far.
+    fn apply_inputs(&self, sim: &mut Simulation) -> Result<(), String> {
+        sim.set_speed(self.speed_m_s).map_err(|e| e.to_string())?;
+        for (i, &r) in self.wheel_irregularity_m.iter().enumerate() {
+            sim.set_wheel_irregularity(i, r).map_err(|e| e.to_string())?;
         }
-        Ok(())
+        sim.set_leading_irregularity(self.leading_m).map_err(|e| e.to_string())
     }
-}
 
-/// The master's value goes into the scenario when `apply`; otherwise the scenario's is reported.
-fn take<T: Copy>(apply: bool, master: &mut T, scenario: &mut T) {
-    if apply {
-        *scenario = *master;
-    } else {
-        *master = *scenario;
+    /// The static state for the values set so far: solved when first asked for, and again
+    /// after an input (settle) or a parameter (rebuild) changed.
+    fn initial_simulation(&mut self) -> Result<&mut Simulation, String> {
+        if self.initial.is_none() {
+            let r = self.resolve()?;
+            let sim = Simulation::new(&r.scenario).map_err(|e| e.to_string())?;
+            self.adopt(r);
+            self.initial = Some(InitialState { sim, settled: false, settled_with_inputs: false });
+        }
+        let nonzero = self.any_irregularity_input();
+        let mut initial = self.initial.take().expect("built above");
+        if !initial.settled {
+            let settled = self.apply_inputs(&mut initial.sim).and_then(|_| {
+                if nonzero || initial.settled_with_inputs {
+                    initial.sim.settle().map_err(|e| e.to_string())?;
+                }
+                Ok(())
+            });
+            if let Err(e) = settled {
+                return Err(e); // the inputs cannot be applied: the cache is dropped
+            }
+            (initial.settled, initial.settled_with_inputs) = (true, nonzero);
+        }
+        Ok(&mut self.initial.insert(initial).sim)
+    }
+
+    /// The simulation whose outputs are reported: the running one, or the initial state.
+    fn current(&mut self) -> Result<&Simulation, String> {
+        match self.sim {
+            Some(ref sim) => Ok(sim),
+            None => self.initial_simulation().map(|s| &*s),
+        }
+    }
+
+    /// Notes a value the master set: before initialization, a parameter drops the initial
+    /// state, an input asks for a new static solution.
+    fn note_set(&mut self, var: Var) {
+        if self.sim.is_some() {
+            return;
+        }
+        if !self.set_by_master.contains(&var) {
+            self.set_by_master.push(var);
+        }
+        match var {
+            Var::Speed | Var::LeadingIrregularity | Var::WheelIrregularity(_) => {
+                if let Some(initial) = &mut self.initial {
+                    initial.settled = false;
+                }
+            }
+            _ => self.initial = None,
+        }
+    }
+
+    /// `value` clipped to `[min, max]`, with a warning naming `what` if it was outside.
+    fn clip(log: &Logger, what: &str, value: f64, min: f64, max: f64, unit: &str) -> f64 {
+        let clipped = value.clamp(min, max);
+        if clipped != value {
+            log.warning(&format!(
+                "{what} extrapolated with its derivative to {value} {unit} at the end of the step, outside \
+                 [{min}, {max}] {unit}: clipped to {clipped} {unit}"
+            ));
+        }
+        clipped
     }
 }
 
@@ -258,43 +367,54 @@ impl FmuModel for DartsFmu {
             scenario: base.clone(),
             base,
             sim: None,
+            initial: None,
             start_time: 0.0,
         })
     }
 
+    fn check(&self, vr: u32, value: Value<'_>) -> Result<(), String> {
+        match (self.var(vr)?, value) {
+            (Var::Wavelength, Value::Real(l)) => check_wavelength(self.scenario.track.length_m, l),
+            _ => Ok(()),
+        }
+    }
+
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
-        let var = self.master_sets(vr)?;
+        let var = self.var(vr)?;
         match var {
             Var::TimeStep => self.time_step_s = value,
-            Var::Amplitude => {
-                self.amplitude_m = value;
-                self.retune()?;
-            }
-            Var::Wavelength => {
-                check_wavelength(self.scenario.track.length_m, value)?;
-                self.wavelength_m = value;
-                self.retune()?;
+            Var::Amplitude | Var::Wavelength => {
+                let (a, l) = if var == Var::Amplitude { (value, self.wavelength_m) } else { (self.amplitude_m, value) };
+                if let Some(sim) = &mut self.sim {
+                    let specs = with_cosine(&self.scenario, a, l);
+                    let irr = Irregularity::build(&specs, self.scenario.track.length_m, &self.scenario.base_dir)
+                        .map_err(|e| e.to_string().replace("irregularity[0].", "irregularity."))?;
+                    sim.set_irregularity(irr);
+                    self.scenario.irregularity = specs;
+                }
+                (self.amplitude_m, self.wavelength_m) = (a, l);
             }
             Var::Speed => {
-                self.speed_m_s = value;
                 if let Some(sim) = &mut self.sim {
                     sim.set_speed(value).map_err(|e| e.to_string())?;
                 }
+                self.speed_m_s = value;
             }
             Var::LeadingIrregularity => {
-                self.leading_m = value;
                 if let Some(sim) = &mut self.sim {
                     sim.set_leading_irregularity(value).map_err(|e| e.to_string())?;
                 }
+                self.leading_m = value;
             }
             Var::WheelIrregularity(i) => {
-                self.wheel_irregularity_m[i] = value;
                 if let Some(sim) = &mut self.sim {
                     sim.set_wheel_irregularity(i, value).map_err(|e| e.to_string())?;
                 }
+                self.wheel_irregularity_m[i] = value;
             }
             v => return Err(format!("`{}` cannot be set", v.name())),
         }
+        self.note_set(var);
         Ok(())
     }
 
@@ -307,12 +427,12 @@ impl FmuModel for DartsFmu {
             Var::Speed => self.speed_m_s,
             Var::LeadingIrregularity => self.leading_m,
             Var::WheelIrregularity(i) => self.wheel_irregularity_m[i],
-            Var::Position => self.sim()?.output().position_m,
-            Var::WheelContactForce(i) => self.sim()?.output().wheels[i].contact_force_n,
-            Var::WheelRailDeflection(i) => self.sim()?.output().wheels[i].rail_deflection_m,
-            Var::WheelDisplacement(i) => self.sim()?.output().wheels[i].displacement_m,
+            Var::Position => self.current()?.output().position_m,
+            Var::WheelContactForce(i) => self.current()?.output().wheels[i].contact_force_n,
+            Var::WheelRailDeflection(i) => self.current()?.output().wheels[i].rail_deflection_m,
+            Var::WheelDisplacement(i) => self.current()?.output().wheels[i].displacement_m,
             Var::CarbodyAcceleration(j, k) => {
-                let c = &self.sim()?.output().carbodies[j];
+                let c = &self.current()?.output().carbodies[j];
                 [c.acceleration_front_m_s2, c.acceleration_centre_m_s2, c.acceleration_rear_m_s2][k]
             }
             v => return Err(format!("`{}` is not a Real", v.name())),
@@ -320,7 +440,7 @@ impl FmuModel for DartsFmu {
     }
 
     fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), String> {
-        let var = self.master_sets(vr)?;
+        let var = self.var(vr)?;
         match var {
             Var::Track => self.track = track_kind(value).ok_or_else(|| format!("track: no item {value}"))?,
             Var::Contact => {
@@ -332,6 +452,7 @@ impl FmuModel for DartsFmu {
             }
             v => return Err(format!("`{}` is not an Integer or Enumeration", v.name())),
         }
+        self.note_set(var);
         Ok(())
     }
 
@@ -342,14 +463,14 @@ impl FmuModel for DartsFmu {
                 ContactLawKind::Hertz => 1,
                 ContactLawKind::Linear => 2,
             },
-            Var::ContactLossCount => i32::try_from(self.sim()?.contact_loss_steps()).unwrap_or(i32::MAX),
+            Var::ContactLossCount => i32::try_from(self.current()?.contact_loss_steps()).unwrap_or(i32::MAX),
             v => return Err(format!("`{}` is not an Integer or Enumeration", v.name())),
         })
     }
 
     fn get_boolean(&mut self, vr: u32) -> Result<bool, String> {
         match self.var(vr)? {
-            Var::WheelInContact(i) => Ok(self.sim()?.output().wheels[i].in_contact),
+            Var::WheelInContact(i) => Ok(self.current()?.output().wheels[i].in_contact),
             v => Err(format!("`{}` is not a Boolean", v.name())),
         }
     }
@@ -358,6 +479,7 @@ impl FmuModel for DartsFmu {
         match self.var(vr)? {
             Var::Scenario => {
                 self.scenario_file = value.to_string();
+                self.note_set(Var::Scenario);
                 Ok(())
             }
             v => Err(format!("`{}` is not a String", v.name())),
@@ -393,62 +515,67 @@ impl FmuModel for DartsFmu {
     }
 
     fn exit_initialization(&mut self, experiment: &Experiment, log: &Logger) -> Result<(), String> {
-        let s = self.build_scenario()?;
-        let mut sim = Simulation::new(&s).map_err(|e| e.to_string())?;
-        sim.set_time_step(s.solver.time_step_s).map_err(|e| e.to_string())?;
-        for (i, &r) in self.wheel_irregularity_m.iter().enumerate() {
-            sim.set_wheel_irregularity(i, r).map_err(|e| e.to_string())?;
-        }
-        sim.set_leading_irregularity(self.leading_m).map_err(|e| e.to_string())?;
-        if self.leading_m != 0.0 || self.wheel_irregularity_m.iter().any(|&r| r != 0.0) {
-            sim.settle().map_err(|e| e.to_string())?;
-        }
+        self.initial_simulation()?;
+        let time_step_s = self.scenario.solver.time_step_s;
+        let sim = &mut self.initial.as_mut().expect("solved above").sim;
+        sim.set_time_step(time_step_s).map_err(|e| e.to_string())?;
         if log.enabled(LOG_SOLVER) {
             log.log(
                 LOG_SOLVER,
                 &format!(
                     "initialized: {} track, {} contact, static contact forces {:?} N",
-                    s.track.kind.name(),
-                    s.contact.law.name(),
+                    self.scenario.track.kind.name(),
+                    self.scenario.contact.law.name(),
                     sim.static_contact_forces()
                 ),
             );
         }
         self.start_time = experiment.start_time;
-        self.scenario = s;
-        self.sim = Some(sim);
+        self.sim = self.initial.take().map(|i| i.sim);
         Ok(())
     }
 
-    fn do_step(&mut self, current_time: f64, step: f64, log: &Logger) -> Result<(), String> {
+    fn do_step(&mut self, current_time: f64, step: f64, log: &Logger) -> Result<(), StepFailure> {
         let wavelength = self.scenario.shortest_wavelength_m();
         let spw = self.scenario.solver.steps_per_wavelength;
         let (v0, dv) = (self.speed_m_s, self.speed_derivative);
-        let v_end = (v0 + dv * step).max(0.0);
+        let v_end = Self::clip(log, "speed", v0 + dv * step, 0.0, SPEED_MAX_M_S, "m/s");
         let largest = effective_time_step(self.time_step_s, v0.max(v_end), wavelength, spw);
         let n = (step / largest - 1e-9).ceil().max(1.0);
+        if n > MAX_INTERNAL_STEPS_PER_CALL as f64 {
+            let message = format!(
+                "a communication step of {step} s needs {n:e} internal steps of at most {largest:e} s, more than \
+                 the {MAX_INTERNAL_STEPS_PER_CALL} one call takes: nothing was done, take shorter steps"
+            );
+            return Err(StepFailure::Discard { reached_time: current_time, message });
+        }
         // a host's step sizes drift by rounding (large start times): snap to the nominal step
         let sub = if (step / n - largest).abs() <= 1e-9 * largest { largest } else { step / n };
         let sim = self.sim.as_mut().ok_or("the model is not initialized")?;
-        sim.set_time_step(sub).map_err(|e| e.to_string())?;
+        sim.set_time_step(sub).map_err(|e| numerical_is_discard(e, current_time))?;
         let sub = sim.time_step_s();
         let steps = n as usize;
         // irregularity inputs with a slope: their value at the end of each internal step, where
-        // the step evaluates the contact
-        let clamp = |r: f64| r.clamp(-0.1, 0.1);
+        // the step evaluates the contact; clipped to their range (with a warning)
+        let limit = INPUT_IRREGULARITY_MAX_M;
         let interpolate = self.leading_derivative != 0.0 || self.wheel_derivative.iter().any(|&d| d != 0.0);
+        let leading_end = self.leading_m + self.leading_derivative * step;
+        let leading_end = Self::clip(log, "irregularity.leading", leading_end, -limit, limit, "m");
+        for (i, (&r, &d)) in self.wheel_irregularity_m.iter().zip(&self.wheel_derivative).enumerate() {
+            Self::clip(log, &Var::WheelIrregularity(i).name(), r + d * step, -limit, limit, "m");
+        }
         for k in 0..steps {
-            let v = (v0 + dv * (k as f64 + 0.5) * sub).max(0.0);
+            let v = (v0 + dv * (k as f64 + 0.5) * sub).clamp(0.0, SPEED_MAX_M_S);
             sim.set_speed(v).map_err(|e| e.to_string())?;
             if interpolate {
                 let s = (k as f64 + 1.0) * sub;
-                sim.set_leading_irregularity(clamp(self.leading_m + self.leading_derivative * s))
-                    .map_err(|e| e.to_string())?;
+                let leading = (self.leading_m + self.leading_derivative * s).clamp(-limit, limit);
+                sim.set_leading_irregularity(leading).map_err(|e| e.to_string())?;
                 for (i, (&r, &d)) in self.wheel_irregularity_m.iter().zip(&self.wheel_derivative).enumerate() {
-                    sim.set_wheel_irregularity(i, clamp(r + d * s)).map_err(|e| e.to_string())?;
+                    sim.set_wheel_irregularity(i, (r + d * s).clamp(-limit, limit)).map_err(|e| e.to_string())?;
                 }
             }
-            sim.step().map_err(|e| format!("at t = {current_time} s: {e}"))?;
+            sim.step().map_err(|e| numerical_is_discard(e, current_time + k as f64 * sub))?;
         }
         if dv != 0.0 {
             self.speed_m_s = v_end;
@@ -456,10 +583,10 @@ impl FmuModel for DartsFmu {
             sim.set_speed(v_end).map_err(|e| e.to_string())?;
         }
         if interpolate {
-            self.leading_m = clamp(self.leading_m + self.leading_derivative * step);
+            self.leading_m = leading_end;
             self.leading_derivative = 0.0;
             for (r, d) in self.wheel_irregularity_m.iter_mut().zip(self.wheel_derivative.iter_mut()) {
-                *r = clamp(*r + *d * step);
+                *r = (*r + *d * step).clamp(-limit, limit);
                 *d = 0.0;
             }
         }
@@ -478,6 +605,10 @@ impl FmuModel for DartsFmu {
 
     fn serialize_state(&self) -> Result<Vec<u8>, String> {
         let mut w = StateWriter::default();
+        w.put_bytes(STATE_MAGIC);
+        w.put_u32(STATE_VERSION);
+        w.put_u32(self.wheels as u32);
+        w.put_u32(self.carbodies as u32);
         w.put_i32(track_value(self.track)?);
         w.put_bool(self.contact == ContactLawKind::Linear);
         w.put_f64(self.time_step_s);
@@ -493,6 +624,8 @@ impl FmuModel for DartsFmu {
         w.put_f64s(&self.wheel_irregularity_m);
         w.put_f64s(&self.wheel_derivative);
         w.put_f64(self.start_time);
+        w.put_u32(self.set_by_master.len() as u32);
+        self.set_by_master.iter().for_each(|v| w.put_u32(v.value_reference()));
         match &self.sim {
             Some(sim) => {
                 w.put_bool(true);
@@ -507,6 +640,20 @@ impl FmuModel for DartsFmu {
 
     fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String> {
         let mut r = StateReader::new(bytes);
+        if r.get_bytes(STATE_MAGIC.len()).ok() != Some(STATE_MAGIC.as_slice()) {
+            return Err("not a state of the DARTS FMU (bad magic)".into());
+        }
+        let version = r.get_u32()?;
+        if version != STATE_VERSION {
+            return Err(format!("DARTS FMU state format version {version}, this FMU reads {STATE_VERSION}"));
+        }
+        let (wheels, carbodies) = (r.get_u32()? as usize, r.get_u32()? as usize);
+        if (wheels, carbodies) != (self.wheels, self.carbodies) {
+            return Err(format!(
+                "the state is of an FMU with {wheels} wheels and {carbodies} car bodies, this one has {} and {}",
+                self.wheels, self.carbodies
+            ));
+        }
         let track = track_kind(r.get_i32()?).ok_or("corrupt state (track)")?;
         let contact = if r.get_bool()? { ContactLawKind::Linear } else { ContactLawKind::Hertz };
         let time_step_s = r.get_f64()?;
@@ -516,15 +663,25 @@ impl FmuModel for DartsFmu {
         let wheel_derivative = r.get_f64s()?;
         let start_time = r.get_f64()?;
         if p.len() != 6 || wheel.len() != self.wheels || wheel_derivative.len() != self.wheels {
-            return Err("the state belongs to another FMU".into());
+            return Err("corrupt state (inputs)".into());
+        }
+        let n = r.get_u32()? as usize;
+        let mut set_by_master = Vec::with_capacity(n.min(64));
+        for _ in 0..n {
+            let vr = r.get_u32()?;
+            set_by_master.push(self.var(vr).map_err(|_| format!("corrupt state (value reference {vr})"))?);
         }
         let sim_bytes = if r.get_bool()? {
             let n = usize::try_from(r.get_u64()?).map_err(|_| "corrupt state (length)")?;
-            Some(r.get_bytes(n)?.to_vec())
+            Some(r.get_bytes(n)?)
         } else {
             None
         };
         r.finish()?;
+        let values = [p.as_slice(), &wheel, &wheel_derivative, &[time_step_s, start_time]].concat();
+        if values.iter().any(|x| !x.is_finite()) {
+            return Err("corrupt state (non-finite values)".into());
+        }
         let mut restored = DartsFmu {
             track,
             contact,
@@ -539,30 +696,45 @@ impl FmuModel for DartsFmu {
             wheel_irregularity_m: wheel,
             wheel_derivative,
             start_time,
+            set_by_master,
             sim: None,
+            initial: None,
             resources: self.resources.clone(),
+            scenario: self.base.clone(),
             base: self.base.clone(),
             wheels: self.wheels,
             carbodies: self.carbodies,
-            scenario: self.scenario.clone(),
-            set_by_master: self.set_by_master.clone(),
         };
         if let Some(bytes) = sim_bytes {
-            // the running model: rebuilt for the saved parameters unless it is the same
-            let s = restored.build_scenario()?;
-            // the saved values win over what building the scenario took from a file
-            (restored.amplitude_m, restored.wavelength_m, restored.speed_m_s) = (p[0], p[1], p[2]);
-            let mut sim = match self.sim.take() {
-                Some(sim) if s == self.scenario => sim,
-                _ => Simulation::new(&s).map_err(|e| e.to_string())?,
+            // the running model, for the saved parameters; the saved tunable values and speed
+            // win over what resolving took from a file
+            let mut s = restored.resolve()?.scenario;
+            s.irregularity = with_cosine(&s, p[0], p[1]);
+            s.run.speed_m_s = p[2];
+            let irr = Irregularity::build(&s.irregularity, s.track.length_m, &s.base_dir).map_err(|e| e.to_string())?;
+            let same_model = {
+                let mut a = s.clone();
+                a.irregularity.clone_from(&self.scenario.irregularity);
+                a.run = self.scenario.run.clone();
+                self.sim.is_some() && a == self.scenario
             };
-            let specs = with_cosine(&s, restored.amplitude_m, restored.wavelength_m);
-            let irr = Irregularity::build(&specs, s.track.length_m, &s.base_dir).map_err(|e| e.to_string())?;
-            sim.set_irregularity(irr);
-            if let Err(e) = sim.restore_state(&bytes) {
-                self.sim = Some(sim);
-                return Err(e.to_string());
-            }
+            let sim = match self.sim.as_mut().filter(|_| same_model) {
+                // this instance's simulation: restoring fails without changing it
+                Some(sim) => {
+                    let old = sim.set_irregularity(irr);
+                    if let Err(e) = sim.restore_state(bytes) {
+                        sim.set_irregularity(old);
+                        return Err(e.to_string());
+                    }
+                    self.sim.take().expect("it is there")
+                }
+                None => {
+                    let mut sim = Simulation::new(&s).map_err(|e| e.to_string())?;
+                    sim.set_irregularity(irr);
+                    sim.restore_state(bytes).map_err(|e| e.to_string())?;
+                    sim
+                }
+            };
             restored.scenario = s;
             restored.sim = Some(sim);
         }

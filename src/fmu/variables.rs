@@ -5,6 +5,7 @@ use crate::fmi::description::{
     BaseUnit, Causality, DisplayUnit, EnumerationItem, Initial, Integer, Real, ScalarVariable, SimpleType,
     SimpleTypeKind, Unit, Variability, VariableType,
 };
+use crate::limits::{INPUT_IRREGULARITY_MAX_M, SPEED_MAX_M_S, TIME_STEP_MAX_S, TIME_STEP_MIN_S};
 
 /// One variable of the railway FMU.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -216,13 +217,16 @@ impl Var {
                 Fixed,
                 VariableType::Enumeration { declared_type: "ContactLaw".into(), start: Some(starts.contact) },
             ),
-            Var::TimeStep => (Parameter, Fixed, real(Some(starts.time_step_s), Some(1e-6), Some(0.1))),
+            Var::TimeStep => {
+                (Parameter, Fixed, real(Some(starts.time_step_s), Some(TIME_STEP_MIN_S), Some(TIME_STEP_MAX_S)))
+            }
             Var::Scenario => (Parameter, Fixed, VariableType::String { start: Some(starts.scenario.clone()) }),
             Var::Amplitude => (Parameter, Tunable, real(Some(starts.amplitude_m), Some(0.0), Some(0.1))),
             Var::Wavelength => (Parameter, Tunable, real(Some(starts.wavelength_m), Some(0.01), None)),
-            Var::Speed => (Input, Continuous, real(Some(starts.speed_m_s), Some(0.0), Some(200.0))),
+            Var::Speed => (Input, Continuous, real(Some(starts.speed_m_s), Some(0.0), Some(SPEED_MAX_M_S))),
             Var::LeadingIrregularity | Var::WheelIrregularity(_) => {
-                (Input, Continuous, real(Some(0.0), Some(-0.1), Some(0.1)))
+                let limit = INPUT_IRREGULARITY_MAX_M;
+                (Input, Continuous, real(Some(0.0), Some(-limit), Some(limit)))
             }
             Var::ContactLossCount => (Output, Discrete, VariableType::Integer(Integer::default())),
             Var::WheelInContact(_) => (Output, Discrete, VariableType::Boolean { start: None }),
@@ -232,14 +236,34 @@ impl Var {
             .with_description(self.description());
         if causality == Output {
             v = v.with_initial(Initial::Calculated);
+            v.initial_dependencies = Some(self.initial_dependencies(starts.wheels));
         }
         v
     }
+
+    /// What an output depends on in Initialization Mode, where it is the static state: the
+    /// wheels' on the track, the contact law, the irregularity and every irregularity input
+    /// (the wheels are coupled through the track and the vehicle), the position on the scenario
+    /// only; the accelerations and the count of contact losses are zero at rest.
+    fn initial_dependencies(self, wheels: usize) -> Vec<String> {
+        let statics = || {
+            let fixed = [Var::Track, Var::Contact, Var::Scenario, Var::Amplitude, Var::Wavelength];
+            let inputs = std::iter::once(Var::LeadingIrregularity).chain((0..wheels).map(Var::WheelIrregularity));
+            fixed.into_iter().chain(inputs).map(Var::name).collect()
+        };
+        match self {
+            Var::Position => vec![Var::Scenario.name()],
+            Var::WheelContactForce(_) | Var::WheelRailDeflection(_) | Var::WheelDisplacement(_) => statics(),
+            Var::WheelInContact(_) => statics(),
+            _ => Vec::new(),
+        }
+    }
 }
 
-/// Start values taken from the scenario the FMU is built for.
+/// Start values taken from the scenario the FMU is built for, and its number of wheels.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Starts {
+    pub wheels: usize,
     pub track: i32,
     pub contact: i32,
     pub time_step_s: f64,

@@ -194,3 +194,30 @@ def expect_status(call, status=fmi2Error):
         assert e.status == status, f"{e.function}: status {e.status}, expected {status}"
         return e
     raise AssertionError(f"expected an FMI status {status}, the call succeeded")
+
+
+def in_error(s, cause=None):
+    """The instance is in the standard's error state: fmi2DoStep is refused naming the state (and
+    the error that put it there)."""
+    n = len(s.log.messages)
+    expect_status(lambda: s.fmu.doStep(currentCommunicationPoint=s.time, communicationStepSize=DT))
+    text = s.log.text(n)
+    assert "fmi2DoStep must not be called in state error" in text, text
+    if cause is not None:
+        assert "in state error since" in text and cause in text, (cause, text)
+
+
+def refused(s, call, *parts):
+    """`call` fails with fmi2Error and a logged message containing every part, which leaves the
+    instance in state error; fmi2SetFMUstate of a state saved before brings it back."""
+    saved = s.fmu.getFMUstate()
+    n = len(s.log.messages)
+    e = expect_status(call)
+    text = s.log.text(n)
+    for part in parts:
+        assert part in text, (part, text)
+    assert s.log.errors(n)[0][2] == "logStatusError"
+    in_error(s, cause=parts[0] if parts else None)
+    s.fmu.setFMUstate(saved)
+    s.fmu.freeFMUstate(saved)
+    return e

@@ -1,7 +1,9 @@
 """Misuse: every function in every reachable state against the FMI 2.0 Co-Simulation state table
 (section 4.2.4), bad value references and values, bad step arguments, NULL arguments through
-ctypes, a wrong GUID or fmuType. Each error is fmi2Error with a logged message; the instance (if
-any) keeps its state, and a fresh instance still works afterwards."""
+ctypes, a wrong GUID or fmuType. Each error is fmi2Error with a logged message; it changes no
+value and leaves the instance in the standard's error state (section 2.1.3), from which
+fmi2SetFMUstate of a state saved before, or fmi2Reset, brings it back; a fresh instance still
+works afterwards."""
 
 import ctypes
 from ctypes import POINTER, c_char_p, c_double, c_int, c_size_t, c_uint, c_void_p
@@ -19,7 +21,7 @@ from fmpy.fmi2 import (
     fmi2Terminated,
 )
 
-from fmuutil import DT, SCENARIOS, STOP, MessageLog, Slave, assert_close, expect_status, wheel_names
+from fmuutil import DT, SCENARIOS, STOP, MessageLog, Slave, assert_close, expect_status, in_error, refused, wheel_names
 
 INST, INIT, DONE, TERM, ERR = "instantiated", "initializationMode", "stepComplete", "terminated", "error"
 ALL = {INST, INIT, DONE, TERM, ERR}
@@ -150,18 +152,6 @@ def calls(s, serialized):
     }
 
 
-def still_in(s, state):
-    """A probe that the instance is still in `state`."""
-    n = len(s.log.messages)
-    if state == INST:
-        s.fmu.setupExperiment(startTime=0.0, stopTime=STOP)
-    elif state == INIT:
-        s.fmu.exitInitializationMode()
-    elif state == DONE:
-        s.step(DT)
-    else:
-        expect_status(lambda: s.fmu.doStep(currentCommunicationPoint=s.time, communicationStepSize=DT))
-        assert f"in state {state}" in s.log.text(n)
 
 
 @pytest.mark.parametrize("state", [INST, INIT, DONE, TERM, ERR])
@@ -187,52 +177,33 @@ def test_every_function_in_every_state(unzipdir, md, serialized, state):
                 assert errors, (name, state)
                 assert errors[0][2] == "logStatusError" and errors[0][0] == state
                 assert f"{name} must not be called in state {state}" in errors[0][3], errors[0][3]
-                still_in(s, state)
+                in_error(s)
         finally:
             s.free()
 
 
-def test_outputs_before_exit_initialization(unzipdir, md):
-    s = Slave(unzipdir, md)
-    try:
-        s.fmu.enterInitializationMode()
-        for name in ("position", "wheel[8].contact_force", "carbody[3].acceleration_front"):
-            n = len(s.log.messages)
-            expect_status(lambda: s.get([name]))
-            assert f"`{name}` is calculated" in s.log.text(n)
-        expect_status(lambda: s.fmu.getInteger(s.vr(["contact_loss_count"])))
-        assert s.get(["speed", "irregularity.amplitude"]).tolist() == [90.0, 0.003]  # inputs, parameters: fine
-        s.fmu.exitInitializationMode()
-        assert s.get(["position"])[0] == 120.0
-    finally:
-        s.free()
-
-
 def test_bad_value_references(unzipdir, md):
-    s = in_state(unzipdir, md, DONE)
-    try:
-        f = s.fmu
-        cases = [
-            (lambda: f.getReal([99999]), "no Real variable has value reference 99999"),
-            (lambda: f.getReal([10]), "no Real variable has value reference 10"),
-            (lambda: f.getReal(s.vr(["wheel[1].in_contact"])), "no Real variable has value reference 1004"),
-            (lambda: f.getInteger(s.vr(["speed"])), "no Integer variable has value reference 6"),
-            (lambda: f.getBoolean([1001]), "no Boolean variable has value reference 1001"),
-            (lambda: f.getString([0]), "no String variable has value reference 0"),
-            (lambda: f.getReal([1140]), "no Real variable has value reference 1140"),  # wheel 15
-            (lambda: f.setReal([123456], [1.0]), "no Real variable has value reference 123456"),
-            (lambda: f.setReal(s.vr(["position"]), [1.0]), "only inputs and parameters can be set"),
-            # one bad reference in a list: nothing is set
-            (lambda: f.setReal(s.vr(["speed"]) + [99999], [60.0, 1.0]), "value reference 99999"),
-        ]
-        for call, message in cases:
-            n = len(s.log.messages)
-            e = expect_status(call)
-            assert message in s.log.text(n), (e.function, message, s.log.text(n))
-        assert s.get(["speed"])[0] == 90.0
-        s.step(DT)
-    finally:
-        s.free()
+    cases = [
+        (lambda f, s: f.getReal([99999]), "no Real variable has value reference 99999"),
+        (lambda f, s: f.getReal([10]), "no Real variable has value reference 10"),
+        (lambda f, s: f.getReal(s.vr(["wheel[1].in_contact"])), "no Real variable has value reference 1004"),
+        (lambda f, s: f.getInteger(s.vr(["speed"])), "no Integer variable has value reference 6"),
+        (lambda f, s: f.getBoolean([1001]), "no Boolean variable has value reference 1001"),
+        (lambda f, s: f.getString([0]), "no String variable has value reference 0"),
+        (lambda f, s: f.getReal([1140]), "no Real variable has value reference 1140"),  # wheel 15
+        (lambda f, s: f.setReal([123456], [1.0]), "no Real variable has value reference 123456"),
+        (lambda f, s: f.setReal(s.vr(["position"]), [1.0]), "only inputs and parameters can be set"),
+        # one bad reference in a list: nothing is set
+        (lambda f, s: f.setReal(s.vr(["speed"]) + [99999], [60.0, 1.0]), "value reference 99999"),
+    ]
+    for call, message in cases:
+        s = in_state(unzipdir, md, DONE)
+        try:
+            refused(s, lambda: call(s.fmu, s), message)
+            assert s.get(["speed"])[0] == 90.0
+            s.step(DT)
+        finally:
+            s.free()
 
 
 @pytest.mark.parametrize(
@@ -249,14 +220,12 @@ def test_bad_value_references(unzipdir, md):
     ],
 )
 def test_bad_real_values(unzipdir, md, ref_run, name, value, message):
-    """Refused before anything changes: the run then goes on exactly as the default one."""
+    """Refused before anything changes: back from state error, the run goes on exactly as the
+    default one."""
     s = in_state(unzipdir, md, DONE)
     try:
         before = s.get([name])[0]
-        n = len(s.log.messages)
-        expect_status(lambda: s.set({name: value}))
-        text = s.log.text(n)
-        assert f"variable `{name}`" in text and message in text, text
+        refused(s, lambda: s.set({name: value}), f"variable `{name}`", message)
         assert s.get([name])[0] == before
         rows = s.run(10, DT, ["wheel[8].contact_force"])
         assert np.array_equal(rows[:, 0], ref_run["wheel[8].contact_force"][1:12])
@@ -265,48 +234,50 @@ def test_bad_real_values(unzipdir, md, ref_run, name, value, message):
 
 
 def test_bad_values_before_initialization(unzipdir, md):
-    s = in_state(unzipdir, md, INIT)
-    try:
-        for call, message in [
-            (lambda: s.fmu.setInteger(s.vr(["track"]), [9]), "9 is not an item of enumeration `TrackType`"),
-            (lambda: s.fmu.setInteger(s.vr(["contact"]), [0]), "0 is not an item of enumeration `ContactLaw`"),
-            (lambda: s.set({"solver.time_step": 0.0}), "0 is outside [0.000001, 0.1]"),
-            (lambda: s.set({"irregularity.wavelength": 7.0}), "must divide the ring length"),
-        ]:
-            n = len(s.log.messages)
-            expect_status(call)
-            assert message in s.log.text(n), (message, s.log.text(n))
-        s.fmu.exitInitializationMode()
-        s.step(DT)
-    finally:
-        s.free()
+    for call, name, message in [
+        (lambda s: s.fmu.setInteger(s.vr(["track"]), [9]), "track", "9 is not an item of enumeration `TrackType`"),
+        (lambda s: s.fmu.setInteger(s.vr(["contact"]), [0]), "contact", "0 is not an item of enumeration `Cont"),
+        (lambda s: s.set({"solver.time_step": 0.0}), "solver.time_step", "0 is outside [0.000001, 0.1]"),
+        (lambda s: s.set({"irregularity.wavelength": 7.0}), "irregularity.wavelength", "must divide the ring"),
+    ]:
+        s = in_state(unzipdir, md, INIT)
+        try:
+            def get():
+                return s.fmu.getInteger(s.vr([name])) if name in ("track", "contact") else list(s.get([name]))
+
+            before = get()
+            refused(s, lambda: call(s), message)
+            assert get() == before
+            s.fmu.exitInitializationMode()
+            s.step(DT)
+        finally:
+            s.free()
 
 
 def test_bad_step_arguments(unzipdir, md, ref_run):
-    s = in_state(unzipdir, md, DONE)  # at t = DT
-    try:
-        for t, h, message in [
-            (0.0, DT, "currentCommunicationPoint 0 differs from the FMU's time 0.0015"),
-            (DT, 0.0, "communicationStepSize 0 must be finite and positive"),
-            (DT, -DT, "must be finite and positive"),
-            (DT, float("nan"), "must be finite and positive"),
-            (float("nan"), DT, "currentCommunicationPoint NaN"),
-            (DT, 3.0, "goes beyond stopTime 2.4"),
-        ]:
-            n = len(s.log.messages)
-            expect_status(lambda: s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h))
-            assert message in s.log.text(n), (message, s.log.text(n))
-        # nothing moved: the next step is the default run's second one
-        s.step(DT)
-        assert s.get(["wheel[8].contact_force"])[0] == ref_run["wheel[8].contact_force"][2]
-        assert s.fmu.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(2 * DT)
-    finally:
-        s.free()
+    for t, h, message in [
+        (0.0, DT, "currentCommunicationPoint 0 differs from the FMU's time 0.0015"),
+        (DT, 0.0, "communicationStepSize 0 must be finite and positive"),
+        (DT, -DT, "must be finite and positive"),
+        (DT, float("nan"), "must be finite and positive"),
+        (float("nan"), DT, "currentCommunicationPoint NaN"),
+        (DT, 3.0, "goes beyond stopTime 2.4"),
+    ]:
+        s = in_state(unzipdir, md, DONE)  # at t = DT
+        try:
+            refused(s, lambda: s.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h), message)
+            # nothing moved: the next step is the default run's second one
+            s.step(DT)
+            assert s.get(["wheel[8].contact_force"])[0] == ref_run["wheel[8].contact_force"][2]
+            assert s.fmu.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(2 * DT)
+        finally:
+            s.free()
     s = Slave(unzipdir, md)
     try:
         n = len(s.log.messages)
         expect_status(lambda: s.fmu.setupExperiment(startTime=1.0, stopTime=0.5))
-        assert "stopTime" in s.log.text(n)
+        assert "startTime 1 must be finite and stopTime 0.5 finite and >= startTime" in s.log.text(n)
+        s.fmu.reset()
         s.initialize(stop=STOP)
     finally:
         s.free()
@@ -317,13 +288,13 @@ def test_status_inquiries_and_debug_logging(unzipdir, md):
     try:
         s.initialize(stop=STOP)
         assert not [m for m in s.log.messages if m[2] == "logSolver"]
-        n = len(s.log.messages)
-        expect_status(lambda: s.fmu.setDebugLogging(True, ["logNoSuchCategory"]))
-        assert "unknown log category `logNoSuchCategory`" in s.log.text(n) and "logSolver" in s.log.text(n)
+        refused(s, lambda: s.fmu.setDebugLogging(True, ["logNoSuchCategory"]),
+                "unknown log category `logNoSuchCategory`", "logSolver")
         s.fmu.setDebugLogging(True, ["logSolver"])
         s.step(DT)
         solver = [m for m in s.log.messages if m[2] == "logSolver"]
         assert solver and "1 internal steps" in solver[-1][3] and solver[-1][1] == fmi2OK
+        assert solver[-1][3].startswith("fmi2DoStep: "), "a model's message names the function"
         assert s.fmu.getRealStatus(fmi2LastSuccessfulTime) == pytest.approx(DT)
         assert s.fmu.getBooleanStatus(fmi2Terminated) == 0
         for kind in (fmi2DoStepStatus, fmi2PendingStatus):
@@ -426,46 +397,64 @@ def test_instantiate_refusals(lib, unzipdir, md, smooth_md):
 
 def test_null_arguments(lib, unzipdir, md):
     log = MessageLog()
-    c = lib.fmi2Instantiate(b"nulls", 1, md.guid.encode(), resources(unzipdir), ctypes.byref(log.callbacks), 0, 0)
-    assert c is not None
-    try:
+    vr = (c_uint * 1)(md.modelVariables[8].valueReference)  # position
+    assert md.modelVariables[8].name == "position"
+    value = (c_double * 1)()
+
+    def initialized():
+        c = lib.fmi2Instantiate(b"nulls", 1, md.guid.encode(), resources(unzipdir), ctypes.byref(log.callbacks), 0, 0)
+        assert c is not None
         assert lib.fmi2SetupExperiment(c, 0, 0.0, 0.0, 1, STOP) == fmi2OK
         assert lib.fmi2EnterInitializationMode(c) == fmi2OK
         assert lib.fmi2ExitInitializationMode(c) == fmi2OK
-        vr = (c_uint * 1)(md.modelVariables[8].valueReference)  # position
-        assert md.modelVariables[8].name == "position"
-        value = (c_double * 1)()
-        cases = [
-            (lambda: lib.fmi2GetReal(c, None, 1, value), "argument vr[] is NULL (n = 1)"),
-            (lambda: lib.fmi2GetReal(c, vr, 1, None), "argument value[] is NULL (n = 1)"),
-            (lambda: lib.fmi2SetReal(c, None, 1, value), "argument vr[] is NULL"),
-            (lambda: lib.fmi2SetString(c, (c_uint * 1)(3), 1, (c_char_p * 1)(None)), "argument value[0] is NULL"),
-            (lambda: lib.fmi2GetFMUstate(c, None), "argument FMUstate is NULL"),
-            (lambda: lib.fmi2SetFMUstate(c, None), "argument FMUstate is NULL"),
-            (lambda: lib.fmi2SerializedFMUstateSize(c, None, None), "argument size is NULL"),
-            (lambda: lib.fmi2SetDebugLogging(c, 1, 2, None), "argument categories[] is NULL"),
-            (lambda: lib.fmi2GetRealStatus(c, fmi2LastSuccessfulTime, None), "argument value is NULL"),
-        ]
-        for call, message in cases:
+        return c
+
+    cases = [
+        (lambda c: lib.fmi2GetReal(c, None, 1, value), "argument vr[] is NULL (n = 1)"),
+        (lambda c: lib.fmi2GetReal(c, vr, 1, None), "argument value[] is NULL (n = 1)"),
+        (lambda c: lib.fmi2SetReal(c, None, 1, value), "argument vr[] is NULL"),
+        (lambda c: lib.fmi2SetString(c, (c_uint * 1)(3), 1, (c_char_p * 1)(None)), "argument value[0] is NULL"),
+        (lambda c: lib.fmi2GetFMUstate(c, None), "argument FMUstate is NULL"),
+        (lambda c: lib.fmi2SetFMUstate(c, None), "argument FMUstate is NULL"),
+        (lambda c: lib.fmi2SerializedFMUstateSize(c, None, None), "argument size is NULL"),
+        (lambda c: lib.fmi2SetDebugLogging(c, 1, 2, None), "argument categories[] is NULL"),
+        (lambda c: lib.fmi2GetRealStatus(c, fmi2LastSuccessfulTime, None), "argument value is NULL"),
+    ]
+    for call, message in cases:
+        c = initialized()
+        try:
+            saved = c_void_p()
+            assert lib.fmi2GetFMUstate(c, ctypes.byref(saved)) == fmi2OK
             n = len(log.messages)
-            assert call() == fmi2Error, message
+            assert call(c) == fmi2Error, message
             assert message in log.text(n), (message, log.text(n))
+            assert lib.fmi2DoStep(c, 0.0, DT, 1) == fmi2Error, "in state error"
+            assert "fmi2DoStep must not be called in state error" in log.text(n)
+            assert lib.fmi2SetFMUstate(c, saved) == fmi2OK
+            assert lib.fmi2FreeFMUstate(c, ctypes.byref(saved)) == fmi2OK
+            assert lib.fmi2DoStep(c, 0.0, DT, 1) == fmi2OK, "back from state error"
+        finally:
+            lib.fmi2FreeInstance(c)
+    c = initialized()
+    try:
         # zero-length arrays may be NULL; a NULL FMUstate pointer to free is ignored
         assert lib.fmi2GetReal(c, None, 0, None) == fmi2OK
         assert lib.fmi2FreeFMUstate(c, None) == fmi2OK
-        # and the instance works
         assert lib.fmi2DoStep(c, 0.0, DT, 1) == fmi2OK
         assert lib.fmi2GetReal(c, vr, 1, value) == fmi2OK
         assert value[0] == pytest.approx(120.0 + 90.0 * DT)
     finally:
         lib.fmi2FreeInstance(c)
-    # no instance: fmi2Error, nothing to log with
-    assert lib.fmi2DoStep(None, 0.0, DT, 1) == fmi2Error
-    assert lib.fmi2GetReal(None, vr, 1, value) == fmi2Error
-    assert lib.fmi2SetupExperiment(None, 0, 0.0, 0.0, 0, 0.0) == fmi2Error
-    assert lib.fmi2Terminate(None) == fmi2Error
-    assert lib.fmi2Reset(None) == fmi2Error
-    lib.fmi2FreeInstance(None)
+    # no instance, or one already freed: fmi2Error, nothing to log with, nothing read
+    for gone in (None, c):
+        n = len(log.messages)
+        assert lib.fmi2DoStep(gone, 0.0, DT, 1) == fmi2Error
+        assert lib.fmi2GetReal(gone, vr, 1, value) == fmi2Error
+        assert lib.fmi2SetupExperiment(gone, 0, 0.0, 0.0, 0, 0.0) == fmi2Error
+        assert lib.fmi2Terminate(gone) == fmi2Error
+        assert lib.fmi2Reset(gone) == fmi2Error
+        lib.fmi2FreeInstance(gone)
+        assert len(log.messages) == n
 
 
 def test_scenario_failure_puts_the_instance_in_error(unzipdir, md):

@@ -16,6 +16,7 @@ from fmuutil import (
     darts_simulate,
     expect_status,
     output_pairs,
+    refused,
     wheel_names,
 )
 from test_outputs import compare_with_csv
@@ -147,13 +148,11 @@ def test_wavelength_changes_mid_run(unzipdir, md):
         s.initialize(stop=STOP)
         s.run(100, DT, ["position"])
         s.set({"irregularity.wavelength": 25.0})  # 150 / 25 = 6 waves round the ring: fine
-        n = len(s.log.messages)
-        e = expect_status(lambda: s.set({"irregularity.wavelength": 7.0}))
+        e = refused(s, lambda: s.set({"irregularity.wavelength": 7.0}), "irregularity.wavelength",
+                    "must divide the ring length")
         assert e.function == "fmi2SetReal"
-        text = s.log.text(n)
-        assert "irregularity.wavelength" in text and "must divide the ring length" in text, text
         assert s.get(["irregularity.wavelength"])[0] == 25.0  # unchanged
-        rows = s.run(10, DT, ["position"])  # still running
+        rows = s.run(10, DT, ["position"])  # running again
         assert rows[-1][0] == pytest.approx(X0 + 110 * DT * 90.0)
     finally:
         s.free()
@@ -173,13 +172,10 @@ def test_fixed_parameter_after_initialization_is_an_error(unzipdir, md, name, se
     try:
         s.initialize(stop=STOP)
         s.step(DT)
-        before = s.log.messages[:]
         vr = s.vr([name])
-        expect_status(lambda: getattr(s.fmu, setter)(vr, [value]))
-        text = s.log.text(len(before))
-        assert f"`{name}`" in text and "can be set only before fmi2ExitInitializationMode" in text, text
-        assert s.log.errors(len(before))[0][2] == "logStatusError"
-        s.step(DT)  # the instance goes on
+        refused(s, lambda: getattr(s.fmu, setter)(vr, [value]), f"`{name}`",
+                "can be set only before fmi2ExitInitializationMode")
+        s.step(DT)  # back from state error, the instance goes on
         if name == "solver.time_step":
             assert s.get([name])[0] == DT
     finally:

@@ -77,10 +77,7 @@ def test_state_before_initialization(unzipdir, md):
         s.initialize(stop=STOP, inputs={"speed": 30.0})
         s.run(20, DT, ["position"])
         s.fmu.setFMUstate(state)
-        n = len(s.log.messages)
-        expect_status(lambda: s.fmu.doStep(0.0, DT))  # back in Instantiated
-        assert "state instantiated" in s.log.text(n)
-        s.initialize(stop=STOP)
+        s.initialize(stop=STOP)  # fmi2SetupExperiment is allowed in state instantiated only
         assert np.array_equal(s.run(20, DT, out), ref)
     finally:
         s.free()

@@ -105,8 +105,35 @@ fn in_state(state: &str) -> Fmu {
     fmu
 }
 
+/// The state the instance is in, as a refused `fmi2CancelStep` names it (which leaves it in
+/// state error, or fatal: a last probe).
+fn state_name(fmu: &Fmu) -> String {
+    assert_eq!(unsafe { fmi2CancelStep(fmu.c) }, fmi2Error);
+    let message = fmu.last_error();
+    let rest = message.split("must not be called in state ").nth(1).expect("a state refusal");
+    rest.split(' ').next().unwrap().to_string()
+}
+
+/// `call` on an initialized instance is refused with fmi2Error and a message containing every
+/// `parts`; it changes no value, leaves the instance in state error (where fmi2DoStep is refused
+/// naming the cause), and fmi2SetFMUstate of a state saved before brings it back.
+fn refused(parts: &[&str], call: impl Fn(&Fmu) -> fmi2Status) {
+    let fmu = in_state("stepComplete");
+    let values = |fmu: &Fmu| (fmu.real(VR_X), fmu.real(VR_V), fmu.real(VR_C), fmu.real(VR_F), fmu.integer(VR_STEPS));
+    let before = values(&fmu);
+    let mut saved = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut saved) }, fmi2OK);
+    fmu.assert_error(call(&fmu), parts);
+    assert_eq!(values(&fmu), before, "a refused call changes nothing ({parts:?})");
+    let cause = fmu.last_error();
+    fmu.assert_error(fmu.step(0.0, 0.1), &["fmi2DoStep must not be called in state error", &cause]);
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, saved) }, fmi2OK);
+    assert_eq!(fmu.step(0.0, 0.1), fmi2OK, "a state saved before the error brings the instance back");
+    assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut saved) }, fmi2OK);
+}
+
 #[test]
-fn every_function_in_a_wrong_state_is_an_error() {
+fn every_function_in_a_wrong_state_is_an_error_that_enters_state_error() {
     let mut checked = 0;
     for state in ["instantiated", "initializationMode", "stepComplete", "terminated", "error", "fatal"] {
         for (name, call, allowed) in calls() {
@@ -116,6 +143,8 @@ fn every_function_in_a_wrong_state_is_an_error() {
             let fmu = in_state(state);
             let expected = format!("{name} must not be called in state {state}");
             fmu.assert_error(call(fmu.c), &[&expected]);
+            let after = if state == "fatal" { "fatal" } else { "error" };
+            assert_eq!(state_name(&fmu), after, "{name} in {state}");
             checked += 1;
         }
     }
@@ -129,22 +158,74 @@ fn null_component_and_arguments() {
     }
     unsafe { fmi2FreeInstance(null_mut()) };
     let fmu = in_state("stepComplete");
-    let mut v = 0.0;
-    fmu.assert_error(unsafe { fmi2GetReal(fmu.c, null(), 1, &mut v) }, &["fmi2GetReal", "vr[] is NULL"]);
-    fmu.assert_error(unsafe { fmi2GetReal(fmu.c, &VR_X, 1, null_mut()) }, &["value[] is NULL"]);
-    fmu.assert_error(unsafe { fmi2SetReal(fmu.c, &VR_F, 1, null()) }, &["fmi2SetReal", "value[] is NULL"]);
     assert_eq!(unsafe { fmi2GetReal(fmu.c, null(), 0, null_mut()) }, fmi2OK, "nvr = 0 needs no arrays");
+    refused(&["fmi2GetReal", "vr[] is NULL"], |f| unsafe { fmi2GetReal(f.c, null(), 1, &mut 0.0) });
+    refused(&["value[] is NULL"], |f| unsafe { fmi2GetReal(f.c, &VR_X, 1, null_mut()) });
+    refused(&["fmi2SetReal", "value[] is NULL"], |f| unsafe { fmi2SetReal(f.c, &VR_F, 1, null()) });
     let strings = [null()];
-    fmu.assert_error(unsafe { fmi2SetString(fmu.c, &VR_LABEL, 1, strings.as_ptr()) }, &["value[0] is NULL"]);
-    fmu.assert_error(unsafe { fmi2SetDebugLogging(fmu.c, fmi2True, 1, null()) }, &["categories[] is NULL"]);
-    fmu.assert_error(unsafe { fmi2GetFMUstate(fmu.c, null_mut()) }, &["FMUstate is NULL"]);
-    fmu.assert_error(unsafe { fmi2SetFMUstate(fmu.c, null_mut()) }, &["FMUstate is NULL"]);
-    let mut state = null_mut();
-    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut state) }, fmi2OK);
-    fmu.assert_error(unsafe { fmi2SerializedFMUstateSize(fmu.c, state, null_mut()) }, &["size is NULL"]);
-    fmu.assert_error(unsafe { fmi2GetStatus(fmu.c, fmi2DoStepStatus, null_mut()) }, &["value is NULL"]);
-    assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut state) }, fmi2OK);
-    assert_eq!(fmu.step(0.0, 0.1), fmi2OK, "rejected arguments change nothing");
+    refused(&["value[0] is NULL"], |f| unsafe { fmi2SetString(f.c, &VR_LABEL, 1, strings.as_ptr()) });
+    refused(&["categories[] is NULL"], |f| unsafe { fmi2SetDebugLogging(f.c, fmi2True, 1, null()) });
+    refused(&["FMUstate is NULL"], |f| unsafe { fmi2GetFMUstate(f.c, null_mut()) });
+    refused(&["FMUstate is NULL"], |f| unsafe { fmi2SetFMUstate(f.c, null_mut()) });
+    refused(&["size is NULL"], |f| unsafe {
+        let mut state = null_mut();
+        assert_eq!(fmi2GetFMUstate(f.c, &mut state), fmi2OK);
+        fmi2SerializedFMUstateSize(f.c, state, null_mut())
+    });
+    refused(&["value is NULL"], |f| unsafe { fmi2GetStatus(f.c, fmi2DoStepStatus, null_mut()) });
+}
+
+/// A model of its own, so that no other test's instance can take the address of a freed one.
+mod stale {
+    pub struct Stale(super::Oscillator);
+    impl crate::fmi::FmuModel for Stale {
+        fn description(r: Option<&std::path::Path>) -> Result<crate::fmi::ModelDescription, String> {
+            super::Oscillator::description(r)
+        }
+        fn instantiate(r: Option<&std::path::Path>, log: &crate::fmi::Logger) -> Result<Self, String> {
+            super::Oscillator::instantiate(r, log).map(Stale)
+        }
+        fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
+            self.0.set_real(vr, value)
+        }
+        fn get_real(&mut self, vr: u32) -> Result<f64, String> {
+            self.0.get_real(vr)
+        }
+        fn exit_initialization(&mut self, e: &crate::fmi::Experiment, log: &crate::fmi::Logger) -> Result<(), String> {
+            self.0.exit_initialization(e, log)
+        }
+        fn do_step(&mut self, t: f64, h: f64, log: &crate::fmi::Logger) -> Result<(), crate::fmi::StepFailure> {
+            self.0.do_step(t, h, log)
+        }
+        fn serialize_state(&self) -> Result<Vec<u8>, String> {
+            self.0.serialize_state()
+        }
+        fn deserialize_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+            self.0.deserialize_state(bytes)
+        }
+    }
+    crate::export_fmi2!(Stale, no_mangle = false);
+}
+
+#[test]
+fn freed_and_foreign_pointers_are_refused_without_being_read() {
+    let log = Log::default();
+    let functions = callbacks(&log);
+    let guid = CString::new(guid()).unwrap();
+    let c = unsafe { stale::fmi2Instantiate(c"s".as_ptr(), fmi2CoSimulation, guid.as_ptr(), null(), &functions, 0, 0) };
+    assert!(!c.is_null());
+    assert_eq!(unsafe { stale::fmi2SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0) }, fmi2OK);
+    unsafe { stale::fmi2FreeInstance(c) };
+    assert_eq!(unsafe { stale::fmi2EnterInitializationMode(c) }, fmi2Error, "a freed instance");
+    let mut x = 0.0;
+    assert_eq!(unsafe { stale::fmi2GetReal(c, &VR_X, 1, &mut x) }, fmi2Error);
+    unsafe { stale::fmi2FreeInstance(c) }; // a second free is ignored
+    let mut not_an_instance = [0u64; 64];
+    let foreign = not_an_instance.as_mut_ptr() as fmi2Component;
+    assert_eq!(unsafe { stale::fmi2DoStep(foreign, 0.0, 0.1, fmi2True) }, fmi2Error);
+    unsafe { stale::fmi2FreeInstance(foreign) };
+    assert_eq!(not_an_instance, [0u64; 64], "never written");
+    assert!(log.entries.lock().unwrap().is_empty(), "nothing could be logged");
 }
 
 #[test]
@@ -175,76 +256,89 @@ fn instantiate_rejects_bad_arguments() {
 
 #[test]
 fn bad_value_references_and_values() {
-    let fmu = in_state("stepComplete");
-    let mut v = 0.0;
-    fmu.assert_error(unsafe { fmi2GetReal(fmu.c, &99, 1, &mut v) }, &["no Real variable has value reference 99"]);
-    let mut i = 0;
-    fmu.assert_error(unsafe { fmi2GetInteger(fmu.c, &7, 1, &mut i) }, &["no Integer variable has value reference 7"]);
-    fmu.assert_error(unsafe { fmi2SetBoolean(fmu.c, &3, 1, &1) }, &["no Boolean variable has value reference 3"]);
-    fmu.assert_error(fmu.set_real(VR_F, f64::NAN), &["variable `F`", "NaN is not a finite Real"]);
-    fmu.assert_error(fmu.set_real(VR_C, f64::INFINITY), &["variable `c`", "not a finite Real"]);
-    fmu.assert_error(fmu.set_real(VR_C, -1.0), &["variable `c`", "-1 is outside [0, inf]"]);
-    fmu.assert_error(fmu.set_real(VR_F, 2e9), &["variable `F`", "exceeds 1e9 N"]);
+    refused(&["no Real variable has value reference 99"], |f| unsafe { fmi2GetReal(f.c, &99, 1, &mut 0.0) });
+    refused(&["no Integer variable has value reference 7"], |f| unsafe { fmi2GetInteger(f.c, &7, 1, &mut 0) });
+    refused(&["no Boolean variable has value reference 3"], |f| unsafe { fmi2SetBoolean(f.c, &3, 1, &1) });
+    refused(&["variable `F`", "NaN is not a finite Real"], |f| f.set_real(VR_F, f64::NAN));
+    refused(&["variable `c`", "not a finite Real"], |f| f.set_real(VR_C, f64::INFINITY));
+    refused(&["variable `c`", "-1 is outside [0, inf]"], |f| f.set_real(VR_C, -1.0));
+    refused(&["variable `F`", "exceeds 1e9 N"], |f| f.set_real(VR_F, 2e9));
+    // one bad value: none is set, whether the layer or the model refuses it
     let both = ([VR_F, VR_C], [5.0, f64::NAN]);
-    fmu.assert_error(unsafe { fmi2SetReal(fmu.c, both.0.as_ptr(), 2, both.1.as_ptr()) }, &["variable `c`"]);
-    assert_eq!(fmu.real(VR_F), 0.0, "nothing is set when one value is rejected");
-    assert_eq!(fmu.step(0.0, 0.1), fmi2OK, "rejected values change nothing");
+    refused(&["variable `c`"], |f| unsafe { fmi2SetReal(f.c, both.0.as_ptr(), 2, both.1.as_ptr()) });
+    let both = ([VR_C, VR_F], [3.0, 2e9]);
+    refused(&["variable `F`", "exceeds"], |f| unsafe { fmi2SetReal(f.c, both.0.as_ptr(), 2, both.1.as_ptr()) });
 
     let fresh = in_state("instantiated");
     let bad = 7;
     let status = unsafe { fmi2SetInteger(fresh.c, &VR_INTEGRATOR, 1, &bad) };
-    fresh.assert_error(status, &["variable `integrator`", "7 is not an item of enumeration `Integrator`"]);
+    let expected = "7 is not an item of enumeration `Integrator` (items: 1 (explicitEuler), 2 (semiImplicitEuler)";
+    fresh.assert_error(status, &["variable `integrator`", expected]);
+    assert_eq!(fresh.integer(VR_INTEGRATOR), 2, "unchanged (and values can be got in state error)");
+    let fresh = in_state("instantiated");
     fresh.assert_error(fresh.set_real(VR_M, 0.0), &["variable `m`", "outside [0.000001, inf]"]);
+    assert_eq!(fresh.real(VR_M), 1.0);
 }
 
 #[test]
 fn causality_and_variability_rules() {
     let init = in_state("initializationMode");
-    let mut v = 0.0;
-    let status = unsafe { fmi2GetReal(init.c, &VR_X, 1, &mut v) };
-    init.assert_error(status, &["variable `x` is calculated: it can be got after fmi2ExitInitializationMode"]);
+    assert_eq!(init.set_real(VR_X0, 0.05), fmi2OK);
+    assert_eq!((init.real(VR_X), init.real(VR_V), init.real(VR_OMEGA)), (0.05, 0.0, 10.0), "initial unknowns");
     assert_eq!((init.real(VR_M), init.real(VR_F), init.real(0)), (1.0, 0.0, 0.0), "parameters, inputs, time");
+    let status = unsafe { fmi2GetReal(init.c, &VR_ENERGY, 1, &mut 0.0) };
+    init.assert_error(status, &["variable `energy` is calculated and no initial unknown"]);
+    let init = in_state("initializationMode");
     init.assert_error(init.set_real(0, 1.0), &["variable `time`", "only inputs and parameters can be set"]);
 
-    let fmu = in_state("stepComplete");
-    let status = fmu.set_real(VR_M, 2.0);
-    fmu.assert_error(
-        status,
-        &["variable `m` (Parameter, Fixed) cannot be set in state stepComplete", "fixed parameters"],
-    );
-    fmu.assert_error(fmu.set_real(VR_X, 1.0), &["variable `x` (Output, Continuous)", "only inputs and parameters"]);
-    fmu.assert_error(fmu.set_real(VR_OMEGA, 1.0), &["variable `omega0` (CalculatedParameter, Fixed)"]);
+    let status = |f: &Fmu| f.set_real(VR_M, 2.0);
+    refused(&["variable `m` (Parameter, Fixed) cannot be set in state stepComplete", "fixed parameters"], status);
+    refused(&["variable `x` (Output, Continuous)", "only inputs and parameters"], |f| f.set_real(VR_X, 1.0));
+    refused(&["variable `omega0` (CalculatedParameter, Fixed)"], |f| f.set_real(VR_OMEGA, 1.0));
     let labels = [c"other".as_ptr()];
-    fmu.assert_error(unsafe { fmi2SetString(fmu.c, &VR_LABEL, 1, labels.as_ptr()) }, &["variable `label`"]);
+    refused(&["variable `label`"], |f| unsafe { fmi2SetString(f.c, &VR_LABEL, 1, labels.as_ptr()) });
+    let fmu = in_state("stepComplete");
     assert_eq!(fmu.set_real(VR_C, 3.0), fmi2OK, "a tunable parameter");
     assert_eq!(fmu.set_real(VR_F, 3.0), fmi2OK, "an input");
-    assert_eq!(fmu.real(VR_M), 1.0);
+    assert_eq!((fmu.real(VR_M), fmu.real(VR_C)), (1.0, 3.0));
+}
+
+#[test]
+fn initial_unknowns_follow_the_values_set_and_exit_keeps_them() {
+    let fmu = in_state("initializationMode");
+    assert_eq!(fmu.real(VR_X), 0.01, "the start value of x0");
+    assert_eq!(fmu.set_real(VR_X0, -0.02), fmi2OK);
+    assert_eq!(fmu.set_real(VR_K, 400.0), fmi2OK);
+    assert_eq!((fmu.real(VR_X), fmu.real(VR_OMEGA)), (-0.02, 20.0), "computed again after a change");
+    assert_eq!(unsafe { fmi2ExitInitializationMode(fmu.c) }, fmi2OK);
+    assert_eq!((fmu.real(VR_X), fmu.real(VR_V), fmu.integer(VR_STEPS)), (-0.02, 0.0, 0));
 }
 
 #[test]
 fn unsupported_functions_and_bad_derivatives() {
-    let fmu = in_state("stepComplete");
-    let status = unsafe { fmi2GetDirectionalDerivative(fmu.c, null(), 0, null(), 0, null(), null_mut()) };
-    fmu.assert_error(status, &["providesDirectionalDerivative = false"]);
-    let status = unsafe { fmi2GetRealOutputDerivatives(fmu.c, &VR_X, 1, &1, &mut 0.0) };
-    fmu.assert_error(status, &["maxOutputDerivativeOrder = 0"]);
-    let status = unsafe { fmi2SetRealInputDerivatives(fmu.c, &VR_X, 1, &1, &1.0) };
-    fmu.assert_error(status, &["variable `x` is no continuous Real input"]);
-    let status = unsafe { fmi2SetRealInputDerivatives(fmu.c, &VR_F, 1, &0, &1.0) };
-    fmu.assert_error(status, &["derivative order 0 must be >= 1"]);
-    let status = unsafe { fmi2SetRealInputDerivatives(fmu.c, &VR_F, 1, &2, &1.0) };
-    fmu.assert_error(status, &["variable `F`: only the first derivative"]);
-    fmu.assert_error(unsafe { fmi2CancelStep(fmu.c) }, &["fmi2CancelStep must not be called in state stepComplete"]);
+    refused(&["providesDirectionalDerivative = false"], |f| unsafe {
+        fmi2GetDirectionalDerivative(f.c, null(), 0, null(), 0, null(), null_mut())
+    });
+    refused(&["maxOutputDerivativeOrder = 0"], |f| unsafe {
+        fmi2GetRealOutputDerivatives(f.c, &VR_X, 1, &1, &mut 0.0)
+    });
+    let input = |vr: u32, order: i32| move |f: &Fmu| unsafe { fmi2SetRealInputDerivatives(f.c, &vr, 1, &order, &1.0) };
+    refused(&["variable `x` is no continuous Real input"], input(VR_X, 1));
+    refused(&["derivative order 0 must be >= 1"], input(VR_F, 0));
+    refused(&["variable `F`: only the first derivative"], input(VR_F, 2));
+    refused(&["fmi2CancelStep must not be called in state stepComplete (allowed in: stepInProgress)"], |f| unsafe {
+        fmi2CancelStep(f.c)
+    });
 }
 
 #[test]
 fn do_step_checks_its_arguments() {
+    refused(&["currentCommunicationPoint 0.5 differs from the FMU's time 0"], |f| f.step(0.5, 0.1));
+    refused(&["communicationStepSize 0 must be finite and positive"], |f| f.step(0.0, 0.0));
+    refused(&["must be finite and positive"], |f| f.step(0.0, -0.1));
+    refused(&["currentCommunicationPoint NaN"], |f| f.step(f64::NAN, 0.1));
+    refused(&["beyond stopTime 10"], |f| f.step(0.0, 10.5));
     let fmu = in_state("stepComplete");
-    fmu.assert_error(fmu.step(0.5, 0.1), &["currentCommunicationPoint 0.5 differs from the FMU's time 0"]);
-    fmu.assert_error(fmu.step(0.0, 0.0), &["communicationStepSize 0 must be finite and positive"]);
-    fmu.assert_error(fmu.step(0.0, -0.1), &["must be finite and positive"]);
-    fmu.assert_error(fmu.step(f64::NAN, 0.1), &["currentCommunicationPoint NaN"]);
-    fmu.assert_error(fmu.step(0.0, 10.5), &["beyond stopTime 10"]);
     assert_eq!(fmu.step(1e-12, 0.1), fmi2OK, "within the time tolerance");
     assert_eq!(fmu.step(0.1, 9.9), fmi2OK, "up to the stop time");
 }
@@ -260,7 +354,8 @@ fn model_errors_put_the_instance_in_error_and_a_saved_state_recovers() {
     let mut state = null_mut();
     assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut state) }, fmi2OK);
     fmu.assert_error(fmu.step(0.0, 1e5), &["fmi2DoStep: step 100000 s needs", "more than 1e6"]);
-    fmu.assert_error(fmu.step(0.0, 0.1), &["fmi2DoStep must not be called in state error"]);
+    let since = "the instance is in state error since `fmi2DoStep: step 100000 s needs";
+    fmu.assert_error(fmu.step(0.0, 0.1), &["fmi2DoStep must not be called in state error", since]);
     assert_eq!(fmu.real(VR_X), 0.01, "values can be got in state error");
     assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2OK);
     assert_eq!(fmu.step(0.0, 0.1), fmi2OK, "rolled back to stepComplete");
@@ -277,7 +372,7 @@ fn a_panic_in_the_model_is_caught_and_reset_recovers() {
     assert_eq!(unsafe { fmi2SetString(fmu.c, &VR_LABEL, 1, label.as_ptr()) }, fmi2OK);
     fmu.init(0.0);
     fmu.assert_error(fmu.step(0.0, 0.1), &["panic caught"]);
-    assert_eq!(unsafe { fmi2Reset(fmu.c) }, fmi2OK);
+    assert_eq!(unsafe { fmi2Reset(fmu.c) }, fmi2OK, "fmi2Reset leaves state error");
     fmu.init(0.0);
     assert_eq!(fmu.string(VR_LABEL), "oscillator");
     assert_eq!(fmu.step(0.0, 0.1), fmi2OK);

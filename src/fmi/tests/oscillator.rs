@@ -1,13 +1,15 @@
 //! Toy model for the FMI layer's tests: a damped mass-spring oscillator `m x'' + c x' + k x = F(t)`,
-//! with `F(t) = F + dF/dt (t - t_c)` inside a step (input derivative), three integrators (an
-//! enumeration parameter), a label (a string parameter, read from `resources/label.txt` if there).
+//! with `F(t) = F + dF/dt (t - t_c)` inside a step (input derivative; clipped to +-1e9 N with a
+//! warning), three integrators (an enumeration parameter), a label (a string parameter, read from
+//! `resources/label.txt` if there). The spring breaks beyond |x| = 1 m: the step ends there with
+//! fmi2Discard at the last substep before.
 
 use std::path::Path;
 
 use crate::fmi::{
     BaseUnit, Causality as C, DefaultExperiment, DisplayUnit, EnumerationItem, Experiment, FmuModel, Initial, Integer,
     LogCategory, Logger, ModelDescription, Real, ScalarVariable, SimpleType, SimpleTypeKind, StateReader, StateWriter,
-    Unit, Variability as V, VariableType as T,
+    StepFailure, Unit, Value, Variability as V, VariableType as T,
 };
 
 pub const VR_M: u32 = 1;
@@ -18,10 +20,16 @@ pub const VR_F: u32 = 5;
 pub const VR_X: u32 = 6;
 pub const VR_V: u32 = 7;
 pub const VR_OMEGA: u32 = 8;
+pub const VR_ENERGY: u32 = 9;
 pub const VR_STEPS: u32 = 0;
 pub const VR_INTEGRATOR: u32 = 1;
 pub const VR_MOVING_UP: u32 = 0;
 pub const VR_LABEL: u32 = 0;
+
+/// Largest |F| (N): a set value beyond is refused, an extrapolated one clipped.
+pub const FORCE_LIMIT_N: f64 = 1e9;
+/// Largest |x| (m): the spring breaks beyond.
+pub const BREAKING_POINT_M: f64 = 1.0;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Oscillator {
@@ -84,6 +92,7 @@ impl FmuModel for Oscillator {
             unit("N", 1, 1, -2, 0, None),
             unit("N/m", 1, 0, -2, 0, None),
             unit("N.s/m", 1, 0, -1, 0, None),
+            unit("N.m", 1, 2, -2, 0, None),
             unit("rad/s", 0, 0, -1, 1, None),
         ];
         let items =
@@ -125,15 +134,18 @@ impl FmuModel for Oscillator {
                 C::Output,
                 V::Continuous,
                 T::Real(Real { display_unit: Some("mm".into()), ..real("m", None) }),
-            ),
+            )
+            .with_initial_dependencies(["x0"]),
             calculated(
                 "v",
                 VR_V,
                 C::Output,
                 V::Continuous,
                 T::Real(Real { display_unit: Some("km/h".into()), derivative: Some(7), ..real("m/s", None) }),
-            ),
-            calculated("omega0", VR_OMEGA, C::CalculatedParameter, V::Fixed, T::Real(real("rad/s", None))),
+            )
+            .with_initial_dependencies(Vec::<String>::new()),
+            calculated("omega0", VR_OMEGA, C::CalculatedParameter, V::Fixed, T::Real(real("rad/s", None)))
+                .with_initial_dependencies(["m", "k"]),
             calculated("steps", VR_STEPS, C::Output, V::Discrete, T::Integer(Integer::default())),
             calculated("moving_up", VR_MOVING_UP, C::Output, V::Discrete, T::Boolean { start: None }),
             ScalarVariable::new(
@@ -144,6 +156,8 @@ impl FmuModel for Oscillator {
                 T::Enumeration { declared_type: "Integrator".into(), start: Some(2) },
             ),
             ScalarVariable::new("label", VR_LABEL, C::Parameter, V::Fixed, T::String { start: Some(label(resources)) }),
+            calculated("energy", VR_ENERGY, C::Local, V::Continuous, T::Real(real("N.m", None)))
+                .with_description("Kinetic and elastic energy (no initial unknown)"),
         ];
         Ok(md)
     }
@@ -167,13 +181,19 @@ impl FmuModel for Oscillator {
         })
     }
 
+    fn check(&self, vr: u32, value: Value<'_>) -> Result<(), String> {
+        match (vr, value) {
+            (VR_F, Value::Real(f)) if f.abs() > FORCE_LIMIT_N => Err(format!("force {f} N exceeds 1e9 N")),
+            _ => Ok(()),
+        }
+    }
+
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), String> {
         match vr {
             VR_M => self.m = value,
             VR_K => self.k = value,
             VR_C => self.c = value,
             VR_X0 => self.x0 = value,
-            VR_F if value.abs() > 1e9 => return Err(format!("force {value} N exceeds 1e9 N")),
             VR_F => self.f = value,
             _ => return Err(format!("no Real {vr}")),
         }
@@ -187,9 +207,12 @@ impl FmuModel for Oscillator {
             VR_C => self.c,
             VR_X0 => self.x0,
             VR_F => self.f,
+            // before initialization: the initial state for the parameters set so far
+            VR_X if !self.initialized => self.x0,
             VR_X => self.x,
             VR_V => self.v,
             VR_OMEGA => (self.k / self.m).sqrt(),
+            VR_ENERGY => 0.5 * (self.m * self.v * self.v + self.k * self.x * self.x),
             _ => return Err(format!("no Real {vr}")),
         })
     }
@@ -243,19 +266,23 @@ impl FmuModel for Oscillator {
         Ok(())
     }
 
-    fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<(), String> {
+    fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<(), StepFailure> {
         if self.label == "panic" {
             panic!("the oscillator was asked to panic");
         }
         let omega = (self.k / self.m).sqrt();
         let n = if omega > 0.0 { (h * omega / 0.05).ceil().max(1.0) } else { 1.0 };
         if n > 1e6 {
-            return Err(format!("step {h} s needs {n} substeps (more than 1e6)"));
+            return Err(format!("step {h} s needs {n} substeps (more than 1e6)").into());
         }
         let dt = h / n;
+        let f_end = self.f + self.df * h;
+        if f_end.abs() > FORCE_LIMIT_N {
+            log.warning(&format!("F extrapolated to {f_end} N, clipped to +-1e9 N"));
+        }
         for i in 0..n as usize {
             let (x, v, tau) = (self.x, self.v, i as f64 * dt);
-            let force = |s: f64| self.f + self.df * s;
+            let force = |s: f64| (self.f + self.df * s).clamp(-FORCE_LIMIT_N, FORCE_LIMIT_N);
             match self.integrator {
                 1 => (self.x, self.v) = (x + dt * v, v + dt * self.acceleration(x, v, force(tau))),
                 2 => {
@@ -272,8 +299,14 @@ impl FmuModel for Oscillator {
                     self.v = v + dt / 6.0 * (k1.1 + 2.0 * k2.1 + 2.0 * k3.1 + k4.1);
                 }
             }
+            if self.x.abs() > BREAKING_POINT_M {
+                (self.x, self.v) = (x, v);
+                let message = format!("the spring breaks at |x| > 1 m after t = {}", t + tau);
+                return Err(StepFailure::Discard { reached_time: t + tau, message });
+            }
         }
         self.steps += 1;
+        self.df = 0.0; // the derivative holds for one communication step
         if log.enabled("logSolver") {
             log.log("logSolver", &format!("t = {t}: {n} substeps of {dt} s, x = {} m (100% done)", self.x));
         }

@@ -133,9 +133,7 @@ fn fmu_state_restores_the_state_machine_state() {
     fmu.init(0.0);
     assert_eq!(fmu.step(0.0, 0.1), fmi2OK);
     assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, state) }, fmi2OK);
-    assert_eq!(fmu.step(0.1, 0.1), fmi2Error, "back in state instantiated");
-    assert!(fmu.last_error().contains("in state instantiated"));
-    fmu.init(0.0);
+    fmu.init(0.0); // fmi2SetupExperiment is allowed in state instantiated only
     assert_eq!((fmu.step(0.0, 0.1), fmu.integer(VR_STEPS)), (fmi2OK, 1));
     assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut state) }, fmi2OK);
 }
@@ -194,9 +192,12 @@ fn debug_logging_categories() {
     assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, fmi2True, 1, all.as_ptr()) }, fmi2OK);
     assert_eq!(fmu.step(0.3, 0.1), fmi2OK);
     assert_eq!(fmu.messages().len(), 1, "logAll enables the model's category");
+    let mut saved = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut saved) }, fmi2OK);
     let bad = [c"logSolver".as_ptr(), c"logNothing".as_ptr()];
     let status = unsafe { fmi2SetDebugLogging(fmu.c, fmi2False, 2, bad.as_ptr()) };
     fmu.assert_error(status, &["fmi2SetDebugLogging", "unknown log category `logNothing`", "logSolver"]);
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, saved) }, fmi2OK);
     fmu.clear();
     assert_eq!(fmu.step(0.4, 0.1), fmi2OK);
     assert_eq!(fmu.messages().len(), 1, "a rejected call changes no category");
@@ -231,4 +232,59 @@ fn strings_stay_valid_until_the_next_get_string() {
     assert_eq!(fmu.step(0.0, 0.1), fmi2OK);
     let _ = fmu.real(VR_X);
     assert_eq!(unsafe { CStr::from_ptr(p) }.to_str().unwrap(), "a label with % and ünïcode");
+}
+
+#[test]
+fn a_step_that_cannot_be_completed_is_discarded_at_the_last_good_time() {
+    let fmu = Fmu::with(c"discard", fmi2CoSimulation, &guid(), None, false).unwrap();
+    fmu.init(0.0);
+    let mut saved = null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(fmu.c, &mut saved) }, fmi2OK);
+    assert_eq!(fmu.set_real(VR_F, 1000.0), fmi2OK); // static deflection 10 m: the spring breaks
+    assert_eq!(fmu.step(0.0, 1.0), fmi2Discard);
+    let mut reached = f64::NAN;
+    assert_eq!(unsafe { fmi2GetRealStatus(fmu.c, fmi2LastSuccessfulTime, &mut reached) }, fmi2OK);
+    assert!(reached > 0.0 && reached < 1.0, "{reached}");
+    assert_eq!(fmu.real(0), reached, "the FMU's time is the last successful one");
+    let x = fmu.real(VR_X);
+    assert!(x > 0.5 && x <= BREAKING_POINT_M, "the outputs of that time: x = {x}");
+    let (status, category, message) = fmu.messages().last().cloned().unwrap();
+    assert_eq!((status, category.as_str()), (fmi2Discard, "logStatusDiscard"), "logged with logging off");
+    assert!(message.starts_with("fmi2DoStep: the spring breaks"), "{message}");
+    assert!(message.contains(&format!("the last successful time is {reached} s")), "{message}");
+    let mut terminated = fmi2True;
+    assert_eq!(unsafe { fmi2GetBooleanStatus(fmu.c, fmi2Terminated, &mut terminated) }, fmi2OK);
+    assert_eq!(terminated, fmi2False, "the master may roll back");
+    fmu.assert_error(fmu.step(reached, 0.1), &["fmi2DoStep must not be called in state stepFailed"]);
+
+    // roll back, and go on with what the model can follow
+    assert_eq!(unsafe { fmi2SetFMUstate(fmu.c, saved) }, fmi2OK);
+    assert_eq!(fmu.set_real(VR_F, 10.0), fmi2OK);
+    assert_eq!(fmu.step(0.0, 1.0), fmi2OK);
+    assert!(fmu.real(VR_X) < BREAKING_POINT_M);
+    // or terminate after a discard
+    assert_eq!(fmu.set_real(VR_F, 1000.0), fmi2OK);
+    assert_eq!(fmu.step(1.0, 1.0), fmi2Discard);
+    assert_eq!(unsafe { fmi2Terminate(fmu.c) }, fmi2OK);
+    assert_eq!(unsafe { fmi2FreeFMUstate(fmu.c, &mut saved) }, fmi2OK);
+}
+
+#[test]
+fn a_clipped_value_is_a_warning_with_a_log_line() {
+    let fmu = Fmu::with(c"warn", fmi2CoSimulation, &guid(), None, false).unwrap();
+    assert_eq!(fmu.set_real(VR_M, 1e9), fmi2OK, "heavy enough not to break the spring");
+    fmu.init(0.0);
+    let (vr, order, slope) = (VR_F, 1, 2e10);
+    assert_eq!(unsafe { fmi2SetRealInputDerivatives(fmu.c, &vr, 1, &order, &slope) }, fmi2OK);
+    assert_eq!(fmu.step(0.0, 0.1), fmi2Warning);
+    let (status, category, message) = fmu.messages().last().cloned().unwrap();
+    assert_eq!((status, category.as_str()), (fmi2Warning, "logStatusWarning"), "logged with logging off");
+    assert_eq!(message, "fmi2DoStep: F extrapolated to 2000000000 N, clipped to +-1e9 N");
+    assert_eq!(fmu.step(0.1, 0.1), fmi2OK, "a warning leaves the instance able to step");
+    let off = [c"logStatusWarning".as_ptr()];
+    assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, fmi2False, 1, off.as_ptr()) }, fmi2OK);
+    fmu.clear();
+    assert_eq!(unsafe { fmi2SetRealInputDerivatives(fmu.c, &vr, 1, &order, &slope) }, fmi2OK);
+    assert_eq!(fmu.step(0.2, 0.1), fmi2Warning, "the status still tells");
+    assert!(fmu.messages().is_empty(), "the master switched the category off");
 }

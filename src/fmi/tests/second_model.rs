@@ -1,18 +1,16 @@
 //! A second model through the same layer (and a second `export_fmi2!` in one crate): the
-//! oscillator with a fixed communication step and calculated values readable in Initialization Mode.
+//! oscillator with a fixed communication step; an instance of one model is refused by the other.
 
 use std::path::Path;
 
 use super::oscillator::*;
 use super::{callbacks, Log};
 use crate::fmi::types::*;
-use crate::fmi::{Experiment, FmuModel, Logger, ModelDescription};
+use crate::fmi::{Experiment, FmuModel, Logger, ModelDescription, StepFailure};
 
 struct FixedStep(Oscillator);
 
 impl FmuModel for FixedStep {
-    const CALCULATED_IN_INITIALIZATION_MODE: bool = true;
-
     fn description(resources: Option<&Path>) -> Result<ModelDescription, String> {
         let mut md = Oscillator::description(resources)?;
         md.model_name = "FixedStep".into();
@@ -32,7 +30,7 @@ impl FmuModel for FixedStep {
     fn exit_initialization(&mut self, experiment: &Experiment, log: &Logger) -> Result<(), String> {
         self.0.exit_initialization(experiment, log)
     }
-    fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<(), String> {
+    fn do_step(&mut self, t: f64, h: f64, log: &Logger) -> Result<(), StepFailure> {
         self.0.do_step(t, h, log)
     }
     fn serialize_state(&self) -> Result<Vec<u8>, String> {
@@ -62,9 +60,12 @@ fn a_second_model_with_a_fixed_step() {
         assert_eq!(fmi2GetReal(c, &VR_OMEGA, 1, &mut omega), fmi2OK, "calculated values in initialization mode");
         assert_eq!(omega, 10.0);
         let mut x = 1.0;
-        assert_eq!(fmi2GetInteger(c, &VR_STEPS, 1, &mut 0), fmi2Error, "the model has no get_integer");
-        assert!(log.entries.lock().unwrap().last().unwrap().2.contains("variable `steps`: no Integer"));
         assert_eq!(fmi2ExitInitializationMode(c), fmi2OK);
+        let oscillator = super::Fmu::new();
+        let mut v = 0.0;
+        assert_eq!(super::fmi2GetReal(c, &VR_X, 1, &mut v), fmi2Error, "a FixedStep instance is no oscillator");
+        assert_eq!(fmi2GetReal(oscillator.c, &VR_X, 1, &mut v), fmi2Error, "and the other way round");
+        assert!(oscillator.messages().is_empty() && log.entries.lock().unwrap().is_empty(), "nothing was read");
         assert_eq!(fmi2DoStep(c, 0.0, 0.1, fmi2True), fmi2OK);
         assert_eq!(fmi2DoStep(c, 0.1, 0.1 + 1e-12, fmi2True), fmi2OK, "within the tolerance");
         assert_eq!(fmi2DoStep(c, 0.2, 0.05, fmi2True), fmi2Error);
@@ -72,6 +73,8 @@ fn a_second_model_with_a_fixed_step() {
         assert!(message.contains("canHandleVariableCommunicationStepSize is false"), "{message}");
         assert_eq!(fmi2GetReal(c, &VR_X, 1, &mut x), fmi2OK);
         assert!(x < 0.01);
+        assert_eq!(fmi2GetInteger(c, &VR_STEPS, 1, &mut 0), fmi2Error, "the model has no get_integer");
+        assert!(log.entries.lock().unwrap().last().unwrap().2.contains("variable `steps`: no Integer"));
         fmi2FreeInstance(c);
     }
 }

@@ -128,7 +128,13 @@ fn model_description_xml_is_well_formed_and_complete() {
         let v = &md.model_variables[i - 1];
         assert!(v.causality == Causality::CalculatedParameter || v.effective_initial() == Some(Initial::Calculated));
     }
-    assert!(ms.children.iter().flat_map(|l| &l.children).all(|u| u.attr("dependencies").is_none()));
+    let dependencies =
+        |list: &str| -> Vec<Option<&str>> { ms.child(list).children.iter().map(|u| u.attr("dependencies")).collect() };
+    assert!(dependencies("Outputs").iter().chain(&dependencies("Derivatives")).all(Option::is_none));
+    // x on x0 (index 5), v on nothing, omega0 on m and k (2, 3), steps and moving_up on all knowns
+    assert_eq!(dependencies("InitialUnknowns"), [Some("5"), Some(""), Some("2 3"), None, None]);
+    let energy = md.model_variables.iter().position(|v| v.name == "energy").unwrap() + 1;
+    assert!(!ms.indices("InitialUnknowns").contains(&energy), "a calculated local is no initial unknown");
 }
 
 #[test]
@@ -183,6 +189,18 @@ fn validation_rejects_inconsistent_descriptions() {
         (Box::new(|m| m.model_variables[4].name = "k".into()), "variable name `k` is defined twice"),
         (Box::new(|m| m.co_simulation.model_identifier = "1osc".into()), "`1osc` is not a C identifier"),
         (Box::new(|m| m.co_simulation.max_output_derivative_order = 1), "maxOutputDerivativeOrder = 0 only"),
+        (
+            Box::new(|m| m.model_variables[6].initial_dependencies = Some(vec!["v".into()])),
+            "variable `x`: initial dependency `v` is no input",
+        ),
+        (
+            Box::new(|m| m.model_variables[6].initial_dependencies = Some(vec!["nothing".into()])),
+            "initial dependency `nothing`",
+        ),
+        (
+            Box::new(|m| m.model_variables[1].initial_dependencies = Some(vec![])),
+            "variable `m` has initial dependencies but is no initial unknown",
+        ),
         (Box::new(|m| m.log_categories.retain(|c| c.name != "logStatusError")), "`logStatusError` is missing"),
         (
             Box::new(|m| {
@@ -202,14 +220,14 @@ fn validation_rejects_inconsistent_descriptions() {
 
 #[test]
 fn resource_locations() {
-    let path = |s: &CStr| crate::fmi::export::resource_path(s.as_ptr()).unwrap();
+    let path = |s: &CStr| crate::fmi::export::resource_path(Some(s)).unwrap();
     assert_eq!(path(c"file:///tmp/a%20b/resources"), Some(PathBuf::from("/tmp/a b/resources")));
     assert_eq!(path(c"file://localhost/tmp/r"), Some(PathBuf::from("/tmp/r")));
     assert_eq!(path(c"file:/tmp/r/"), Some(PathBuf::from("/tmp/r/")));
     assert_eq!(path(c"/tmp/r"), Some(PathBuf::from("/tmp/r")));
     assert_eq!(path(c"http://example.org/r"), None);
-    assert_eq!(crate::fmi::export::resource_path(null()).unwrap(), None);
-    assert!(crate::fmi::export::resource_path(c"file:///tmp/%zz".as_ptr()).is_err());
+    assert_eq!(crate::fmi::export::resource_path(None).unwrap(), None);
+    assert!(crate::fmi::export::resource_path(Some(c"file:///tmp/%zz")).is_err());
 }
 
 #[test]
