@@ -57,6 +57,8 @@ def run_master(master, fmu, start_values, steps, dt, outputs, workdir, trace=Non
     spec.write_text(json.dumps({"start_values": start_values, "steps": steps, "dt": dt, "outputs": outputs}))
     env = dict(os.environ)
     env.pop("DARTS_FMI_TRACE", None)
+    # libcosim and Ecos unpack the FMU under the temporary folder; one that aborts leaves it there
+    env["TMPDIR"] = str(workdir)
     if trace is not None:
         env["DARTS_FMI_TRACE"] = str(trace)
         Path(trace).unlink(missing_ok=True)
