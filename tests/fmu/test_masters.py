@@ -280,6 +280,9 @@ def test_libcosim_reads_outputs_in_initialization_mode(trace_of):
     assert "initializationMode" in where(calls, "fmi2SetReal", vrs["speed"])
     got = [c for st, c in calls if st == "initializationMode" and c["f"] == "fmi2GetReal"]
     assert got, "libcosim read no output in Initialization Mode"
+    # the first read comes before the input `speed` is set: the FMU answers with what it has
+    order = [c["f"] if c["f"] != "fmi2SetReal" or vrs["speed"] not in c["vr"] else "speed" for _, c in calls]
+    assert order.index("fmi2GetReal") < order.index("speed") < order.index("fmi2ExitInitializationMode"), order
     for c in got:
         values = dict(zip(c["vr"], c["v"]))
         assert set(values) >= {vrs[n] for n in TRACE_OUTPUTS}, c
