@@ -15,6 +15,9 @@
 //! # Ok::<(), darts::Error>(())
 //! ```
 
+#![deny(unsafe_op_in_unsafe_fn)]
+#![warn(clippy::undocumented_unsafe_blocks, clippy::missing_safety_doc)]
+
 pub mod bytes;
 pub mod capi;
 pub mod cli;

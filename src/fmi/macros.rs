@@ -22,163 +22,259 @@ macro_rules! export_fmi2 {
             $crate::fmi::export::get_version()
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2SetDebugLogging(c: $crate::fmi::types::fmi2Component, logging_on: $crate::fmi::types::fmi2Boolean, n_categories: usize, categories: *const $crate::fmi::types::fmi2String) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::set_debug_logging::<$model>(c, logging_on, n_categories, categories) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2Instantiate(instance_name: $crate::fmi::types::fmi2String, fmu_type: $crate::fmi::types::fmi2Type, fmu_guid: $crate::fmi::types::fmi2String, fmu_resource_location: $crate::fmi::types::fmi2String, functions: *const $crate::fmi::types::fmi2CallbackFunctions, visible: $crate::fmi::types::fmi2Boolean, logging_on: $crate::fmi::types::fmi2Boolean) -> $crate::fmi::types::fmi2Component {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::instantiate::<$model>(instance_name, fmu_type, fmu_guid, fmu_resource_location, functions, visible, logging_on) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2FreeInstance(c: $crate::fmi::types::fmi2Component) {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::free_instance::<$model>(c) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2SetupExperiment(c: $crate::fmi::types::fmi2Component, tolerance_defined: $crate::fmi::types::fmi2Boolean, tolerance: $crate::fmi::types::fmi2Real, start_time: $crate::fmi::types::fmi2Real, stop_time_defined: $crate::fmi::types::fmi2Boolean, stop_time: $crate::fmi::types::fmi2Real) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::setup_experiment::<$model>(c, tolerance_defined, tolerance, start_time, stop_time_defined, stop_time) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2EnterInitializationMode(c: $crate::fmi::types::fmi2Component) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::enter_initialization_mode::<$model>(c) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2ExitInitializationMode(c: $crate::fmi::types::fmi2Component) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::exit_initialization_mode::<$model>(c) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2Terminate(c: $crate::fmi::types::fmi2Component) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::terminate::<$model>(c) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2Reset(c: $crate::fmi::types::fmi2Component) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::reset::<$model>(c) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2GetReal(c: $crate::fmi::types::fmi2Component, vr: *const $crate::fmi::types::fmi2ValueReference, nvr: usize, value: *mut $crate::fmi::types::fmi2Real) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::get_real::<$model>(c, vr, nvr, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2GetInteger(c: $crate::fmi::types::fmi2Component, vr: *const $crate::fmi::types::fmi2ValueReference, nvr: usize, value: *mut $crate::fmi::types::fmi2Integer) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::get_integer::<$model>(c, vr, nvr, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2GetBoolean(c: $crate::fmi::types::fmi2Component, vr: *const $crate::fmi::types::fmi2ValueReference, nvr: usize, value: *mut $crate::fmi::types::fmi2Boolean) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::get_boolean::<$model>(c, vr, nvr, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2GetString(c: $crate::fmi::types::fmi2Component, vr: *const $crate::fmi::types::fmi2ValueReference, nvr: usize, value: *mut $crate::fmi::types::fmi2String) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::get_string::<$model>(c, vr, nvr, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2SetReal(c: $crate::fmi::types::fmi2Component, vr: *const $crate::fmi::types::fmi2ValueReference, nvr: usize, value: *const $crate::fmi::types::fmi2Real) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::set_real::<$model>(c, vr, nvr, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2SetInteger(c: $crate::fmi::types::fmi2Component, vr: *const $crate::fmi::types::fmi2ValueReference, nvr: usize, value: *const $crate::fmi::types::fmi2Integer) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::set_integer::<$model>(c, vr, nvr, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2SetBoolean(c: $crate::fmi::types::fmi2Component, vr: *const $crate::fmi::types::fmi2ValueReference, nvr: usize, value: *const $crate::fmi::types::fmi2Boolean) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::set_boolean::<$model>(c, vr, nvr, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2SetString(c: $crate::fmi::types::fmi2Component, vr: *const $crate::fmi::types::fmi2ValueReference, nvr: usize, value: *const $crate::fmi::types::fmi2String) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::set_string::<$model>(c, vr, nvr, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2GetFMUstate(c: $crate::fmi::types::fmi2Component, state: *mut $crate::fmi::types::fmi2FMUstate) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::get_fmu_state::<$model>(c, state) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2SetFMUstate(c: $crate::fmi::types::fmi2Component, state: $crate::fmi::types::fmi2FMUstate) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::set_fmu_state::<$model>(c, state) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2FreeFMUstate(c: $crate::fmi::types::fmi2Component, state: *mut $crate::fmi::types::fmi2FMUstate) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::free_fmu_state::<$model>(c, state) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: $crate::fmi::types::fmi2Component, state: $crate::fmi::types::fmi2FMUstate, size: *mut usize) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::serialized_fmu_state_size::<$model>(c, state, size) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2SerializeFMUstate(c: $crate::fmi::types::fmi2Component, state: $crate::fmi::types::fmi2FMUstate, serialized_state: *mut $crate::fmi::types::fmi2Byte, size: usize) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::serialize_fmu_state::<$model>(c, state, serialized_state, size) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: $crate::fmi::types::fmi2Component, serialized_state: *const $crate::fmi::types::fmi2Byte, size: usize, state: *mut $crate::fmi::types::fmi2FMUstate) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::deserialize_fmu_state::<$model>(c, serialized_state, size, state) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2GetDirectionalDerivative(c: $crate::fmi::types::fmi2Component, _v_unknown_ref: *const $crate::fmi::types::fmi2ValueReference, _n_unknown: usize, _v_known_ref: *const $crate::fmi::types::fmi2ValueReference, _n_known: usize, _dv_known: *const $crate::fmi::types::fmi2Real, _dv_unknown: *mut $crate::fmi::types::fmi2Real) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::get_directional_derivative::<$model>(c) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2SetRealInputDerivatives(c: $crate::fmi::types::fmi2Component, vr: *const $crate::fmi::types::fmi2ValueReference, nvr: usize, order: *const $crate::fmi::types::fmi2Integer, value: *const $crate::fmi::types::fmi2Real) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::set_real_input_derivatives::<$model>(c, vr, nvr, order, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(c: $crate::fmi::types::fmi2Component, _vr: *const $crate::fmi::types::fmi2ValueReference, _nvr: usize, _order: *const $crate::fmi::types::fmi2Integer, _value: *mut $crate::fmi::types::fmi2Real) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::get_real_output_derivatives::<$model>(c) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2DoStep(c: $crate::fmi::types::fmi2Component, current_communication_point: $crate::fmi::types::fmi2Real, communication_step_size: $crate::fmi::types::fmi2Real, no_set_fmu_state_prior_to_current_point: $crate::fmi::types::fmi2Boolean) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::do_step::<$model>(c, current_communication_point, communication_step_size, no_set_fmu_state_prior_to_current_point) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2CancelStep(c: $crate::fmi::types::fmi2Component) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::cancel_step::<$model>(c) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2GetStatus(c: $crate::fmi::types::fmi2Component, s: $crate::fmi::types::fmi2StatusKind, value: *mut $crate::fmi::types::fmi2Status) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::get_status::<$model>(c, s, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2GetRealStatus(c: $crate::fmi::types::fmi2Component, s: $crate::fmi::types::fmi2StatusKind, value: *mut $crate::fmi::types::fmi2Real) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::get_real_status::<$model>(c, s, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2GetIntegerStatus(c: $crate::fmi::types::fmi2Component, s: $crate::fmi::types::fmi2StatusKind, value: *mut $crate::fmi::types::fmi2Integer) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::get_integer_status::<$model>(c, s, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2GetBooleanStatus(c: $crate::fmi::types::fmi2Component, s: $crate::fmi::types::fmi2StatusKind, value: *mut $crate::fmi::types::fmi2Boolean) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::get_boolean_status::<$model>(c, s, value) }
         }
         $(#[$attr])?
-        #[allow(non_snake_case, dead_code, clippy::missing_safety_doc)]
+        /// # Safety
+        /// The arguments as FMI 2.0 defines them for this function (`fmi2FunctionTypes.h`).
+        #[allow(non_snake_case, dead_code)]
         pub unsafe extern "C" fn fmi2GetStringStatus(c: $crate::fmi::types::fmi2Component, s: $crate::fmi::types::fmi2StatusKind, value: *mut $crate::fmi::types::fmi2String) -> $crate::fmi::types::fmi2Status {
+            // SAFETY: the caller keeps the promises of the `# Safety` section.
             unsafe { $crate::fmi::export::get_string_status::<$model>(c, s, value) }
         }
     };

@@ -276,14 +276,10 @@ impl DartsFmu {
         let nonzero = self.any_irregularity_input();
         let mut initial = self.initial.take().expect("built above");
         if !initial.settled {
-            let settled = self.apply_inputs(&mut initial.sim).and_then(|_| {
-                if nonzero || initial.settled_with_inputs {
-                    initial.sim.settle().map_err(|e| e.to_string())?;
-                }
-                Ok(())
-            });
-            if let Err(e) = settled {
-                return Err(e); // the inputs cannot be applied: the cache is dropped
+            // on failure the initial state is dropped: it is derived, nothing visible changes
+            self.apply_inputs(&mut initial.sim)?;
+            if nonzero || initial.settled_with_inputs {
+                initial.sim.settle().map_err(|e| e.to_string())?;
             }
             (initial.settled, initial.settled_with_inputs) = (true, nonzero);
         }
