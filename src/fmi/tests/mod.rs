@@ -35,8 +35,10 @@ unsafe extern "C" fn test_logger(
     format: fmi2String,
     message: *const c_char,
 ) {
-    let log = &*(env as *const Log);
-    let text = |p: *const c_char| CStr::from_ptr(p).to_string_lossy().into_owned();
+    // SAFETY: `env` is the `Log` that `callbacks` registered, alive while its instance is; the
+    // layer passes NUL-terminated strings.
+    let log = unsafe { &*(env as *const Log) };
+    let text = |p: *const c_char| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned();
     assert_eq!(text(format), "%s", "the message must be passed as an argument of a %s format");
     log.instance_names.lock().unwrap().push(text(name));
     log.entries.lock().unwrap().push((status, text(category), text(message)));
