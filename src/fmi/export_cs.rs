@@ -187,7 +187,7 @@ fn discard<M: FmuModel>(inst: &Instance<M>, function: &Function, kind: fmi2Statu
         fmi2PendingStatus => "fmi2PendingStatus",
         fmi2LastSuccessfulTime => "fmi2LastSuccessfulTime",
         fmi2Terminated => "fmi2Terminated",
-        _ => return Err(format!("{kind} is not an fmi2StatusKind")),
+        _ => return Err(format!("{kind} is not an fmi2StatusKind (0 to 3)")),
     };
     let message = format!("{}: {name} is not available (steps are synchronous and never pending)", function.name);
     inst.log.discard(&message);

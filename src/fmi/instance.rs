@@ -302,8 +302,8 @@ impl<M: FmuModel> Instance<M> {
         time: fn(f64) -> T,
         mut get: impl FnMut(&mut M, u32) -> Result<T, String>,
     ) -> Result<(), String> {
-        for (&vr, o) in vrs.iter().zip(out) {
-            let (index, v) = self.variable(group, vr)?;
+        for (i, (&vr, o)) in vrs.iter().zip(out).enumerate() {
+            let (index, v) = self.variable(group, vr).map_err(|m| format!("vr[{i}]: {m}"))?;
             let calculated =
                 matches!(v.causality, Causality::Output | Causality::CalculatedParameter | Causality::Local)
                     && v.effective_initial() != Some(Initial::Exact);
@@ -337,8 +337,8 @@ impl<M: FmuModel> Instance<M> {
         value: impl Fn(&T) -> Value<'_>,
         mut set: impl FnMut(&mut M, u32, &T) -> Result<(), String>,
     ) -> Result<(), String> {
-        for (&vr, x) in vrs.iter().zip(values) {
-            let (_, v) = self.variable(group, vr)?;
+        for (i, (&vr, x)) in vrs.iter().zip(values).enumerate() {
+            let (_, v) = self.variable(group, vr).map_err(|m| format!("vr[{i}]: {m}"))?;
             let state = self.state;
             let settable = match (v.causality, v.variability) {
                 (_, Variability::Constant) => false,
@@ -374,8 +374,8 @@ impl<M: FmuModel> Instance<M> {
         if !self.description.co_simulation.can_interpolate_inputs {
             return Err("this FMU cannot interpolate inputs (canInterpolateInputs = false)".into());
         }
-        for ((&vr, &order), &value) in vrs.iter().zip(orders).zip(values) {
-            let (_, v) = self.variable(Group::Real, vr)?;
+        for (i, ((&vr, &order), &value)) in vrs.iter().zip(orders).zip(values).enumerate() {
+            let (_, v) = self.variable(Group::Real, vr).map_err(|m| format!("vr[{i}]: {m}"))?;
             if v.causality != Causality::Input || v.variability != Variability::Continuous {
                 return Err(format!("variable `{}` is no continuous Real input", v.name));
             }
