@@ -54,6 +54,23 @@ fn bad_states_are_rejected_and_change_nothing() {
     let foreign = Simulation::new(&other).unwrap().save_state();
     let e = sim.restore_state(&foreign).unwrap_err().to_string();
     assert!(e.contains("another model"), "{e}");
+    // a model with as many unknowns: other values of the same parameters (a stiffer fill, the
+    // linear contact law, a lighter train)
+    let mut stiffer = Scenario::default();
+    stiffer.track.ers.fill_stiffness_N_m2 *= 1.01;
+    let mut linear = Scenario::default();
+    linear.contact.law = darts::contact::ContactLawKind::Linear;
+    let mut lighter = Scenario::default();
+    lighter.train.thalys.coach_body_mass_kg *= 0.99;
+    for other in [stiffer, linear, lighter] {
+        let foreign = Simulation::new(&other).unwrap().save_state();
+        let e = sim.restore_state(&foreign).unwrap_err().to_string();
+        assert!(e.contains("the state is of another model (fingerprint"), "{e}");
+    }
+    let mut old_format = state.clone();
+    old_format[7] = b'1';
+    let e = sim.restore_state(&old_format).unwrap_err().to_string();
+    assert!(e.contains("format version 1, this version of DARTS reads 2"), "{e}");
     assert_eq!(sim.output(), &before);
 }
 

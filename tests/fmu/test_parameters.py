@@ -83,6 +83,21 @@ def test_scenario_file_decides_the_parameters_the_master_leaves_alone(fmu_path, 
     compare_with_csv(mixed, csv, output_pairs())
 
 
+def test_a_refused_parameter_leaves_a_scenario_file_in_charge(unzipdir, md):
+    """A refused value is not remembered as set by the master: after the refusal and the way back
+    from state error, the file's cosine (3 m, the ballasted_60 file's) still applies."""
+    s = Slave(unzipdir, md)
+    try:
+        s.fmu.setupExperiment(startTime=0.0, stopTime=STOP)
+        s.fmu.enterInitializationMode()
+        s.fmu.setString(s.vr(["scenario"]), [str(SCENARIOS / "ballasted_60.toml")])
+        refused(s, lambda: s.set({"irregularity.wavelength": 7.0}), "must divide the ring length")
+        s.fmu.exitInitializationMode()
+        assert s.get(["irregularity.wavelength", "speed"]).tolist() == [3.0, 60.0]
+    finally:
+        s.free()
+
+
 def test_scenario_of_another_train_is_an_error(unzipdir, md):
     """A scenario file whose train has other wheels: fmi2ExitInitializationMode fails with a
     message naming both counts; the instance is then in state error until fmi2Reset."""
