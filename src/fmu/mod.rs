@@ -313,13 +313,15 @@ impl DartsFmu {
         }
     }
 
-    /// `value` clipped to `[min, max]`, with a warning naming `what` if it was outside.
-    fn clip(log: &Logger, what: &str, value: f64, min: f64, max: f64, unit: &str) -> f64 {
+    /// `value` clipped to `[min, max]`, with a warning naming `what()` if it was outside
+    /// (formatted only then: the step allocates nothing).
+    fn clip(log: &Logger, what: impl Fn() -> String, value: f64, min: f64, max: f64, unit: &str) -> f64 {
         let clipped = value.clamp(min, max);
         if clipped != value {
             log.warning(&format!(
-                "{what} extrapolated with its derivative to {value} {unit} at the end of the step, outside \
-                 [{min}, {max}] {unit}: clipped to {clipped} {unit}"
+                "{} extrapolated with its derivative to {value} {unit} at the end of the step, outside \
+                 [{min}, {max}] {unit}: clipped to {clipped} {unit}",
+                what()
             ));
         }
         clipped
@@ -535,7 +537,7 @@ impl FmuModel for DartsFmu {
         let wavelength = self.scenario.shortest_wavelength_m();
         let spw = self.scenario.solver.steps_per_wavelength;
         let (v0, dv) = (self.speed_m_s, self.speed_derivative);
-        let v_end = Self::clip(log, "speed", v0 + dv * step, 0.0, SPEED_MAX_M_S, "m/s");
+        let v_end = Self::clip(log, || "speed".into(), v0 + dv * step, 0.0, SPEED_MAX_M_S, "m/s");
         let largest = effective_time_step(self.time_step_s, v0.max(v_end), wavelength, spw);
         let n = (step / largest - 1e-9).ceil().max(1.0);
         if n > MAX_INTERNAL_STEPS_PER_CALL as f64 {
@@ -556,9 +558,9 @@ impl FmuModel for DartsFmu {
         let limit = INPUT_IRREGULARITY_MAX_M;
         let interpolate = self.leading_derivative != 0.0 || self.wheel_derivative.iter().any(|&d| d != 0.0);
         let leading_end = self.leading_m + self.leading_derivative * step;
-        let leading_end = Self::clip(log, "irregularity.leading", leading_end, -limit, limit, "m");
+        let leading_end = Self::clip(log, || Var::LeadingIrregularity.name(), leading_end, -limit, limit, "m");
         for (i, (&r, &d)) in self.wheel_irregularity_m.iter().zip(&self.wheel_derivative).enumerate() {
-            Self::clip(log, &Var::WheelIrregularity(i).name(), r + d * step, -limit, limit, "m");
+            Self::clip(log, || Var::WheelIrregularity(i).name(), r + d * step, -limit, limit, "m");
         }
         for k in 0..steps {
             let v = (v0 + dv * (k as f64 + 0.5) * sub).clamp(0.0, SPEED_MAX_M_S);
