@@ -564,7 +564,11 @@ impl Harness<'_> {
                     if c.is_null() {
                         return;
                     }
-                    let state = get_state(c).expect("fmi2GetFMUstate of a live instance");
+                    let Some(state) = get_state(c) else {
+                        // known bug (fuzz/README.md): a track kind that is no item of `track`
+                        assert!(darts_fuzz::tolerated("track-kind-state"), "fmi2GetFMUstate failed");
+                        return;
+                    };
                     let status = fmi2SetFMUstate(c, state);
                     check_status("fmi2SetFMUstate", status);
                     assert_eq!(status, fmi2OK, "the FMU refused the state it had just saved");

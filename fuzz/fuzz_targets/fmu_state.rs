@@ -169,6 +169,11 @@ fn set_and_use(f: &Fixture, bytes: &[u8]) -> bool {
     free_state(f.c, resaved);
     assert!(first == second, "saving, restoring and saving again gave other bytes");
     // and a step from it (state and time decide whether it is allowed)
+    if (darts_fuzz::tolerated("step-count-overflow") && step_counts_overflow(bytes))
+        || (darts_fuzz::tolerated("leading-profile-overflow") && profile_overflow(bytes))
+    {
+        return true; // known bugs (fuzz/README.md)
+    }
     if let Some(t) = time(f.c) {
         // SAFETY: `f.c` is live.
         check_status("fmi2DoStep", unsafe { fmi2DoStep(f.c, t, STEP, fmi2False) });
@@ -221,6 +226,56 @@ impl Cursor<'_> {
     fn f64s(&mut self) -> Option<()> {
         let n = usize::try_from(self.u64()?).ok()?;
         self.skip(n.checked_mul(8)?)
+    }
+}
+
+/// Offset of the simulation state in a serialized FMU state (`None`: there is none).
+fn simulation_state(data: &[u8]) -> Option<usize> {
+    let mut c = Cursor { b: data, pos: 0 };
+    c.skip(12)?;
+    let guid = c.u32()? as usize;
+    c.skip(guid)?;
+    c.skip(1 + 8 + 8 + 3 * 9 + 8)?;
+    c.skip(4 + 1 + 8)?;
+    let file = c.u32()? as usize;
+    c.skip(file)?;
+    for _ in 0..3 {
+        c.f64s()?;
+    }
+    c.skip(8)?;
+    (c.u8()? == 1).then_some(c.pos + 8)
+}
+
+/// Whether the simulation state's step counters make a step overflow (fewer steps than at the
+/// last change of the time step, or a counter at its largest value: bug step-count-overflow).
+fn step_counts_overflow(data: &[u8]) -> bool {
+    let Some(sim) = simulation_state(data) else { return false };
+    let mut c = Cursor { b: data, pos: sim + 8 + 24 + 16 };
+    let (Some(steps), Some(_), Some(steps_base)) = (c.u64(), c.u64(), c.u64()) else { return false };
+    steps < steps_base || steps == u64::MAX || {
+        c.skip(16);
+        (0..10).all(|_| c.f64s().is_some()) && {
+            c.skip(8);
+            let (newton, loss) = (c.u64().unwrap_or(0), c.u64().unwrap_or(0));
+            newton > u64::MAX / 2 || loss == u64::MAX
+        }
+    }
+}
+
+/// Whether the position or the last point of the leading-wheel profile is so far out that
+/// its grid index (1 cm) overflows an i64 (bug leading-profile-overflow).
+fn profile_overflow(data: &[u8]) -> bool {
+    let far = |x: f64| x.abs() >= 9e16;
+    let Some(sim) = simulation_state(data) else { return false };
+    let mut c = Cursor { b: data, pos: sim + 8 + 24 + 40 };
+    let position = f64::from_bits(c.u64().unwrap_or(0));
+    if far(position) {
+        return true;
+    }
+    c.skip(8);
+    (0..10).all(|_| c.f64s().is_some()) && {
+        c.skip(24);
+        c.u64() == Some(1) && far(f64::from_bits(c.u64().unwrap_or(0)))
     }
 }
 

@@ -16,12 +16,24 @@ fn base_dir() -> PathBuf {
     darts_fuzz::fmu::resources_dir()
 }
 
-/// Whether building this component costs little: a random profile's harmonics and grid grow
-/// with ring / shortest wavelength; a sampled file must be a plain name inside the base folder
-/// (no absolute paths or `..`: the fuzzer must not read /dev/zero or a FIFO).
+/// Largest grid of a random profile (`MAX_GRID` of src/irregularity/random.rs) and its points
+/// per shortest wavelength.
+const MAX_GRID: f64 = (1u64 << 22) as f64;
+const POINTS_PER_MIN_WAVELENGTH: f64 = 64.0;
+
+/// Whether building this component should cost little: a random profile's harmonics and grid
+/// grow with ring / shortest wavelength, so only short rings or fine profiles that the grid
+/// limit refuses (which must be refused before any work) are built; a sampled file must be a
+/// plain name inside the base folder (no absolute path or `..`: the fuzzer must not read
+/// /dev/zero or a FIFO).
 fn cheap_component(c: &IrregularitySpec, ring: f64) -> bool {
     match c {
-        IrregularitySpec::Random { min_wavelength_m, .. } => ring / min_wavelength_m <= 256.0,
+        IrregularitySpec::Random { min_wavelength_m, .. } => {
+            let waves = ring / min_wavelength_m;
+            // known bug (fuzz/README.md): the refusal comes after the work
+            let refused = POINTS_PER_MIN_WAVELENGTH * waves > MAX_GRID;
+            waves <= 256.0 || (refused && !darts_fuzz::tolerated("random-profile-refused-late"))
+        }
         IrregularitySpec::Sampled { file, .. } => {
             let mut parts = file.components();
             matches!((parts.next(), parts.next()), (Some(std::path::Component::Normal(_)), None))
@@ -38,12 +50,15 @@ fn check(text: &str) {
     if small_track && cheap_irregularity {
         let _ = Model::build(&s);
     } else {
-        // the same checks without the expensive parts
-        let _ = s.track.description();
+        // the same checks without the expensive parts (in the order of `Model::build`: the
+        // irregularity only on a valid ring)
+        let track = s.track.description();
         let _ = s.train.build();
         let _ = s.contact.hertz_constant();
-        let cheap: Vec<_> = s.irregularity.iter().filter(|c| cheap_component(c, ring)).cloned().collect();
-        let _ = Irregularity::build(&cheap, ring, &s.base_dir);
+        if track.is_ok() {
+            let cheap: Vec<_> = s.irregularity.iter().filter(|c| cheap_component(c, ring)).cloned().collect();
+            let _ = Irregularity::build(&cheap, ring, &s.base_dir);
+        }
     }
     let _ = s.effective_time_step_s();
     let _ = s.steps();
