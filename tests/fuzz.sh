@@ -30,11 +30,10 @@ for target in $targets; do
   # new inputs go to a scratch corpus; the committed one (corpus/<target>) is only read
   scratch="target/smoke-corpus/$target"
   rm -rf "$scratch"
-  mkdir -p "$scratch" "artifacts/$target"
+  mkdir -p "$scratch"
   echo "== fuzz $target for ${seconds} s"
   if ! cargo +nightly fuzz run "$target" "$scratch" "corpus/$target" -- \
-      -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 $dict \
-      -artifact_prefix="artifacts/$target/"; then
+      -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 $dict; then
     failed="$failed $target"
   fi
 done
