@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="darts" guid="{367c2b19-5fde-7027-cca6-bcdbc400d841}" description="DARTS vertical vehicle-track interaction: thalys (14 wheels, 5 car bodies) on a 150 m ring track" version="0.1.0" generationTool="darts 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="2.0" modelName="darts" guid="{f430bf18-f4fc-27bc-8fa3-4c056720ae5d}" description="DARTS vertical vehicle-track interaction: thalys (14 wheels, 5 car bodies) on a 150 m ring track" version="0.1.0" generationTool="darts 0.1.0" variableNamingConvention="structured">
   <CoSimulation modelIdentifier="darts" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -29,6 +29,8 @@
         <Item name="ers_rigid" value="2" description="embedded rail on a rigid slab"/>
         <Item name="ers_piles_3m" value="3" description="embedded rail on a slab on piles every 3 m"/>
         <Item name="ers_piles_6m" value="4" description="embedded rail on a slab on piles every 6 m"/>
+        <Item name="ers_piles" value="5" description="embedded rail on a slab on piles every track.slab.pile_spacing_m of the scenario"/>
+        <Item name="rigid" value="6" description="a rail that does not deflect (the vehicle alone)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="ContactLaw" description="wheel-rail contact law">

@@ -58,6 +58,24 @@ impl std::error::Error for Error {
 /// Result with the crate's [`Error`].
 pub type Result<T> = std::result::Result<T, Error>;
 
+/// The text of a file the model reads: a regular file (not a device or a pipe, which could
+/// block or never end) of at most [`crate::limits::INPUT_FILE_MAX_BYTES`].
+pub fn read_input_file(path: &std::path::Path) -> Result<String> {
+    use crate::limits::INPUT_FILE_MAX_BYTES;
+    let refuse = |message: String| Error::io(path, std::io::Error::new(std::io::ErrorKind::InvalidInput, message));
+    let meta = std::fs::metadata(path).map_err(|e| Error::io(path, e))?;
+    if !meta.is_file() {
+        return Err(refuse("not a regular file".into()));
+    }
+    if meta.len() > INPUT_FILE_MAX_BYTES {
+        return Err(refuse(format!(
+            "{} bytes, more than the {INPUT_FILE_MAX_BYTES} a model file may have",
+            meta.len()
+        )));
+    }
+    std::fs::read_to_string(path).map_err(|e| Error::io(path, e))
+}
+
 /// Checks that `value` is finite and within `[min, max]`, naming `key` and the range otherwise.
 pub fn check_range(key: &str, value: f64, min: f64, max: f64) -> Result<()> {
     if value.is_finite() && value >= min && value <= max {

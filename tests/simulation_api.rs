@@ -67,6 +67,17 @@ fn bad_states_are_rejected_and_change_nothing() {
         let e = sim.restore_state(&foreign).unwrap_err().to_string();
         assert!(e.contains("the state is of another model (fingerprint"), "{e}");
     }
+    // fields out of their range: the step counters out of order, a position beyond any run
+    // (offsets after magic, fingerprint, 3 sizes, dt, time: steps, time base, steps base, position)
+    let mut counters = state.clone();
+    counters[56..64].copy_from_slice(&0u64.to_le_bytes());
+    counters[72..80].copy_from_slice(&5u64.to_le_bytes());
+    let e = sim.restore_state(&counters).unwrap_err().to_string();
+    assert!(e.contains("corrupt state (step 0 before the step size changed at 5)"), "{e}");
+    let mut far = state.clone();
+    far[80..88].copy_from_slice(&1e15f64.to_le_bytes());
+    let e = sim.restore_state(&far).unwrap_err().to_string();
+    assert!(e.contains("a position beyond"), "{e}");
     let mut old_format = state.clone();
     old_format[7] = b'1';
     let e = sim.restore_state(&old_format).unwrap_err().to_string();

@@ -742,3 +742,58 @@ impl FmuModel for DartsFmu {
 }
 
 crate::export_fmi2!(DartsFmu);
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fmi::{Experiment, Logger};
+
+    /// A logger for calling the model directly (nothing is logged here).
+    fn quiet() -> Logger {
+        unsafe extern "C" fn ignore(_: *mut std::ffi::c_void, _: *const i8, _: i32, _: *const i8, _: *const i8) {}
+        type Plain = unsafe extern "C" fn(*mut std::ffi::c_void, *const i8, i32, *const i8, *const i8);
+        // SAFETY: a callee that reads none of its arguments may be called with any (x86-64, AArch64).
+        let f = unsafe { std::mem::transmute::<Plain, crate::fmi::types::fmi2CallbackLogger>(ignore) };
+        Logger::new(f, std::ptr::null_mut(), c"t".into(), &[], false)
+    }
+
+    fn running(contact: i32, steps: usize) -> DartsFmu {
+        let log = quiet();
+        let mut fmu = DartsFmu::instantiate(None, &log).unwrap();
+        fmu.set_integer(Var::Contact.value_reference(), contact).unwrap();
+        fmu.exit_initialization(&Experiment::default(), &log).unwrap();
+        for k in 0..steps {
+            fmu.do_step(k as f64 * 0.0015, 0.0015, &log).unwrap();
+        }
+        fmu
+    }
+
+    /// The serialized state with one byte of the simulation's fingerprint changed.
+    fn corrupt(fmu: &DartsFmu) -> Vec<u8> {
+        let mut bytes = fmu.serialize_state().unwrap();
+        let sim = fmu.sim.as_ref().unwrap().save_state().len();
+        let at = bytes.len() - sim + 8; // after the simulation state's magic
+        bytes[at] ^= 1;
+        bytes
+    }
+
+    /// A state refused by the simulation leaves the instance as it was, whether restoring it
+    /// needed a new simulation (another contact law) or this one (the same model).
+    #[test]
+    fn a_refused_state_changes_nothing() {
+        let log = quiet();
+        for other in [running(2, 10), running(1, 10)] {
+            let mut fmu = running(1, 20);
+            let mut reference = running(1, 20);
+            let e = fmu.deserialize_state(&corrupt(&other)).unwrap_err();
+            assert!(e.contains("another model"), "{e}");
+            for k in 20..40 {
+                fmu.do_step(k as f64 * 0.0015, 0.0015, &log).unwrap();
+                reference.do_step(k as f64 * 0.0015, 0.0015, &log).unwrap();
+            }
+            let (a, b) = (fmu.sim.as_ref().unwrap(), reference.sim.as_ref().unwrap());
+            assert_eq!(a.save_state(), b.save_state(), "the instance goes on as if nothing happened");
+            assert_eq!(fmu.serialize_state(), reference.serialize_state());
+        }
+    }
+}

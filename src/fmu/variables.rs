@@ -46,12 +46,15 @@ const FIXED: [Var; 10] = [
 ];
 const CARBODY_POINTS: [&str; 3] = ["front", "centre", "rear"];
 
-/// Track kinds as FMU enumeration items (value, name, description), in the order of the items.
-pub const TRACK_ITEMS: [(i32, &str, &str); 4] = [
+/// Track kinds as FMU enumeration items (value, name, description), in the order of the items:
+/// every kind a scenario can have.
+pub const TRACK_ITEMS: [(i32, &str, &str); 6] = [
     (1, "ballasted", "UIC60 rail on pads, sleepers and ballast"),
     (2, "ers_rigid", "embedded rail on a rigid slab"),
     (3, "ers_piles_3m", "embedded rail on a slab on piles every 3 m"),
     (4, "ers_piles_6m", "embedded rail on a slab on piles every 6 m"),
+    (5, "ers_piles", "embedded rail on a slab on piles every track.slab.pile_spacing_m of the scenario"),
+    (6, "rigid", "a rail that does not deflect (the vehicle alone)"),
 ];
 /// Contact laws as FMU enumeration items.
 pub const CONTACT_ITEMS: [(i32, &str, &str); 2] = [

@@ -52,7 +52,8 @@ impl RandomProfile {
         ring: f64,
         key: &str,
     ) -> Result<Self> {
-        let harmonics = harmonics(spectrum, seed, min_wavelength, max_wavelength, ring, key)?;
+        // the grid first: a band too fine for it is refused before its harmonics are drawn
+        check_range(&format!("{key}.min_wavelength_m"), min_wavelength, 0.01, ring)?;
         let n = (POINTS_PER_MIN_WAVELENGTH * ring / min_wavelength).ceil() as usize;
         let n = n.max(64).next_power_of_two();
         if n > MAX_GRID {
@@ -63,6 +64,7 @@ impl RandomProfile {
             );
             return Err(Error::invalid(format!("{key}.min_wavelength_m"), msg));
         }
+        let harmonics = harmonics(spectrum, seed, min_wavelength, max_wavelength, ring, key)?;
         let values = synthesize(&harmonics, ring, n, |hk| (hk.amplitude, 0.0));
         // d/dx of a cos(W x + phi) is W a cos(W x + phi + pi / 2).
         let slopes = synthesize(&harmonics, ring, n, |hk| (hk.amplitude * hk.omega, TAU / 4.0));

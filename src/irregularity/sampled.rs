@@ -21,7 +21,7 @@ impl SampledProfile {
     /// Reads `path` (already joined to the base directory). `key` is the TOML path of the
     /// component (for example `irregularity[1]`), used in error messages.
     pub(super) fn load(path: &Path, scale: f64, ring: f64, key: &str) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let text = crate::error::read_input_file(path)?;
         let file_key = format!("{key}.file");
         let shown = path.display().to_string();
         let parse_err = |line: usize, message: String| Error::Parse {

@@ -240,3 +240,26 @@ fn is_send_sync_clone() {
     check::<Irregularity>();
     check::<IrregularitySpec>();
 }
+
+#[test]
+fn a_band_too_fine_for_the_grid_is_refused_by_name() {
+    // 1e7 ring harmonics: refused by the grid's size before any of them is drawn
+    let spec = random(Spectrum::Fra4, 1, 0.01, 1e5);
+    let err = Irregularity::build(&[spec], 1e5, Path::new(".")).unwrap_err();
+    assert_eq!(invalid_key(&err), "irregularity[0].min_wavelength_m", "{err}");
+    assert!(err.to_string().contains("needs a grid of"), "{err}");
+}
+
+#[test]
+fn a_model_file_must_be_a_regular_file() {
+    for device in ["/dev/zero", "/dev/null"] {
+        let err = crate::scenario::Scenario::from_file(device).unwrap_err().to_string();
+        assert!(err.contains(device) && err.contains("not a regular file"), "{err}");
+    }
+    let dir = std::env::temp_dir().join(format!("darts-files-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let spec = IrregularitySpec::Sampled { file: "/dev/zero".into(), scale: 1.0 };
+    let err = Irregularity::build(&[spec], 150.0, &dir).unwrap_err().to_string();
+    assert!(err.contains("not a regular file"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

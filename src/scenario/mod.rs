@@ -95,7 +95,7 @@ impl Scenario {
     /// Reads a scenario file; relative paths inside it are taken from its folder.
     pub fn from_file(path: impl AsRef<Path>) -> Result<Scenario> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        let text = crate::error::read_input_file(path)?;
         let base = path.parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."));
         Self::parse(&text, base, &path.display().to_string())
     }

@@ -50,8 +50,9 @@ impl LeadingProfile {
     pub fn record(&mut self, x: f64, r: f64) {
         let n = self.index.len() as i64;
         let (x0, r0) = self.last.unwrap_or((x, r));
+        // (f64 to i64 saturates; the additions must too)
         let g_start = if self.last.is_some() {
-            (x0 / self.spacing_m).floor() as i64 + 1
+            ((x0 / self.spacing_m).floor() as i64).saturating_add(1)
         } else {
             (x / self.spacing_m).ceil() as i64
         };
@@ -59,7 +60,7 @@ impl LeadingProfile {
         self.undo.clear();
         self.undo_last = self.last;
         // only the last `n` grid points can be kept
-        for g in g_start.max(g_end - n + 1)..=g_end {
+        for g in g_start.max(g_end.saturating_sub(n - 1))..=g_end {
             let xg = g as f64 * self.spacing_m;
             let t = if x > x0 { ((xg - x0) / (x - x0)).clamp(0.0, 1.0) } else { 1.0 };
             let slot = g.rem_euclid(n) as usize;

@@ -4,7 +4,7 @@ use super::Simulation;
 use crate::bytes::{ByteReader, ByteWriter, Fingerprint};
 use crate::contact::ContactLaw;
 use crate::error::{Error, Result};
-use crate::limits::{TIME_STEP_MAX_S, TIME_STEP_MIN_S};
+use crate::limits::{POSITION_MAX_M, TIME_STEP_MAX_S, TIME_STEP_MIN_S};
 use crate::model::Model;
 
 /// The format: magic and version (`DARTSst` and a digit), then the model's fingerprint.
@@ -206,6 +206,16 @@ impl StateTarget {
         let finite = scalars.iter().chain(vectors.flatten()).chain(samples).all(|v| v.is_finite());
         if !finite || !(TIME_STEP_MIN_S..=TIME_STEP_MAX_S).contains(&self.dt) {
             return Err("corrupt state (non-finite values)".into());
+        }
+        let positions = std::iter::once(self.position_m).chain(self.last.map(|(x, _)| x));
+        if positions.into_iter().any(|x| x.abs() > POSITION_MAX_M) {
+            return Err(format!("corrupt state (a position beyond {POSITION_MAX_M} m)"));
+        }
+        if self.steps < self.steps_base {
+            return Err(format!(
+                "corrupt state (step {} before the step size changed at {})",
+                self.steps, self.steps_base
+            ));
         }
         Ok(())
     }
