@@ -80,3 +80,45 @@ fn non_dividing_period_falls_back_to_the_whole_ring() {
         assert!((gp - d).abs() <= 1e-10 * b.interpolate(&u).abs(), "{xa}: {gp} vs {d}");
     }
 }
+
+/// The free rail deflection the time step takes from the windowed columns of the inverse
+/// (`PeriodicCompliance::deflection`, instead of a solve) against faer's solve of the same
+/// right-hand side: a load on every DOF all round the ring, at points in every period, inside
+/// elements and across the ring's seam; at the default step, where the columns decay within a
+/// fraction of the ring, and at the largest step, where they span it; on a track whose period does
+/// not divide the mesh (every node's columns) and on a segmented (transition) track.
+#[test]
+fn free_deflection_from_the_columns_equals_a_solve() {
+    let xs = [0.0, 0.07, 0.6, 3.0, 10.33, 59.95, 74.99, 120.0, 120.3, 149.9, 149.999];
+    let mut tracks: Vec<(String, TrackModel)> =
+        [TrackKind::Ballasted, TrackKind::ErsRigid, TrackKind::ErsPiles3m, TrackKind::ErsPiles6m]
+            .into_iter()
+            .map(|k| (k.name().to_string(), track(k, 1000)))
+            .collect();
+    tracks.push(("ballasted, 999 elements".into(), track(TrackKind::Ballasted, 999)));
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/scenarios/transition.toml"))
+        .expect("the transition example is committed");
+    let s = darts::Scenario::from_toml_str(&text, concat!(env!("CARGO_MANIFEST_DIR"), "/examples/scenarios")).unwrap();
+    tracks.push(("transition".into(), TrackModel::assemble(&s.track.description().unwrap().unwrap()).unwrap()));
+    for (name, t) in &tracks {
+        for dt in [0.0015, darts::limits::TIME_STEP_MAX_S] {
+            let weights = Hht::new(dt, -0.1).effective_weights();
+            let factor = t.factor(weights).unwrap();
+            let g = PeriodicCompliance::new(&factor, &t.rail_dofs, t.period_elements);
+            let rhs: Vec<f64> = (0..t.ndof).map(|i| ((i * 7919) % 101) as f64 / 50.0 - 1.0).collect();
+            let mut u = rhs.clone();
+            SparseCholesky::new(&t.matrices.combination(weights).to_faer()).unwrap().solve_in_place(&mut u);
+            let scale = u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let ring = t.description.ring_length_m;
+            let worst = xs
+                .iter()
+                .map(|&x| {
+                    let p = t.rail_point(x * ring / 150.0);
+                    (g.deflection(&p, &rhs) - p.interpolate(&u)).abs()
+                })
+                .fold(0.0f64, f64::max);
+            eprintln!("free deflection from the columns, {name:<24} dt {dt:<6} s: largest difference from faer {:.1e} of the largest", worst / scale);
+            assert!(scale > 0.0 && worst <= 1e-12 * scale, "{name}, dt {dt}: {worst} vs {scale}");
+        }
+    }
+}

@@ -98,3 +98,43 @@ fn band_product_equals_the_column_products_on_every_paper_track() {
         }
     }
 }
+
+/// The solve and the step's product give the same bits on every instruction set they run with
+/// (linalg/lanes.rs), on every paper track and the transition's segmented track: a result does not
+/// depend on the machine.
+#[test]
+fn every_instruction_set_gives_the_same_bits() {
+    use darts::linalg::lanes::Isa;
+    let fast = Isa::detect();
+    eprintln!("instruction set of this machine: {fast:?}");
+    let mut tracks: Vec<TrackModel> = TrackKind::PAPER.into_iter().map(track).collect();
+    tracks.push(transition_track());
+    for mut t in tracks {
+        let n = t.ndof;
+        let weights = Hht::new(0.0015, -0.1).effective_weights();
+        let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 23) as f64 / 3.0 - 3.5).collect();
+        let mut factor = t.factor(weights).unwrap();
+        let mut work = vec![0.0; factor.solve_work_len()];
+        let (mut x_fast, mut x_portable) = (b.clone(), b.clone());
+        factor.set_isa(fast);
+        factor.solve_in_place(&mut x_fast, &mut work);
+        factor.set_isa(Isa::Portable);
+        factor.solve_in_place(&mut x_portable, &mut work);
+        assert!(x_fast.iter().zip(&x_portable).all(|(p, q)| p.to_bits() == q.to_bits()), "{n} DOFs: the solve");
+        let pairs: Vec<[f64; 2]> = b.iter().map(|&v| [v, 0.5 - v]).collect();
+        let (mut y_fast, mut y_portable) = (vec![0.0; n], vec![0.0; n]);
+        t.matrices.set_isa(fast);
+        t.matrices.mul_mass_damping(&pairs, 0.3, &b, &mut y_fast);
+        t.matrices.set_isa(Isa::Portable);
+        t.matrices.mul_mass_damping(&pairs, 0.3, &b, &mut y_portable);
+        assert!(y_fast.iter().zip(&y_portable).all(|(p, q)| p.to_bits() == q.to_bits()), "{n} DOFs: the product");
+    }
+}
+
+/// The default scenario's track with the transition example's segments.
+fn transition_track() -> TrackModel {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/scenarios/transition.toml"))
+        .expect("the transition example is committed");
+    let s = darts::Scenario::from_toml_str(&text, concat!(env!("CARGO_MANIFEST_DIR"), "/examples/scenarios")).unwrap();
+    TrackModel::assemble(&s.track.description().unwrap().unwrap()).unwrap()
+}

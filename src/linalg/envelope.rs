@@ -40,6 +40,7 @@
 
 use std::sync::Arc;
 
+use super::lanes::Isa;
 use super::sparse::{Combination, Pattern};
 use crate::error::{Error, Result};
 
@@ -213,6 +214,8 @@ pub struct EnvelopeCholesky {
     full: Vec<f64>,
     /// `1 / L[k, k]`.
     inv_diag: Vec<f64>,
+    /// The instruction set of the solves.
+    isa: Isa,
 }
 
 impl EnvelopeCholesky {
@@ -226,6 +229,7 @@ impl EnvelopeCholesky {
             band: vec![0.0; s.band_rows * s.w],
             full: vec![0.0; s.full_len()],
             inv_diag: vec![0.0; s.n()],
+            isa: Isa::detect(),
         };
         factor.refactor(a)?;
         Ok(factor)
@@ -310,6 +314,12 @@ impl EnvelopeCholesky {
         }
     }
 
+    /// Runs the solves with `isa` (by default the fastest the CPU has); every instruction set
+    /// gives the same bits, and one the CPU lacks falls back to [`Isa::Portable`].
+    pub fn set_isa(&mut self, isa: Isa) {
+        self.isa = isa.available();
+    }
+
     /// The symbolic part.
     pub fn structure(&self) -> &Arc<EnvelopeStructure> {
         &self.structure
@@ -329,12 +339,31 @@ impl EnvelopeCholesky {
     /// its scratch memory; allocates nothing.
     ///
     /// Both substitutions are recurrences from row to row. The rows are scaled by the pivots, so
-    /// every row is a multiply-add sum, and the band rows run with a fixed width.
+    /// every row is a sum of fused multiply-adds (one rounding each: the same bits with or without
+    /// FMA instructions, [`super::lanes`]), and the band rows run with a fixed width.
     pub fn solve_in_place(&self, rhs: &mut [f64], work: &mut [f64]) {
         let len = self.solve_work_len();
         assert!(rhs.len() == self.n(), "the right-hand side has {} entries, not {}", rhs.len(), self.n());
         assert!(work.len() >= len, "the solve's work memory has {} entries, not {len}", work.len());
         let work = &mut work[..len];
+        match self.isa {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `Isa::Avx2Fma` is only made by `Isa::detect` on a CPU with AVX2 and FMA.
+            Isa::Avx2Fma => unsafe { self.solve_avx2_fma(rhs, work) },
+            _ => self.solve_any_width(rhs, work),
+        }
+    }
+
+    /// [`Self::solve_any_width`] compiled for AVX2 and FMA (the same operations: the same bits).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn solve_avx2_fma(&self, rhs: &mut [f64], work: &mut [f64]) {
+        self.solve_any_width(rhs, work)
+    }
+
+    /// The substitutions for the band width, `work` as long as the solve needs.
+    #[inline(always)]
+    fn solve_any_width(&self, rhs: &mut [f64], work: &mut [f64]) {
         match self.structure.w {
             1 => self.solve_with::<1>(rhs, work),
             2 => self.solve_with::<2>(rhs, work),
@@ -350,6 +379,7 @@ impl EnvelopeCholesky {
 
     /// The substitutions with band width `W` known at compile time (`W = 0`: `w` at run time).
     /// `work`: `w` zeros, then the right-hand side in factor order.
+    #[inline(always)]
     fn solve_with<const W: usize>(&self, rhs: &mut [f64], work: &mut [f64]) {
         let EnvelopeStructure { order, band_rows, .. } = &*self.structure;
         let band_rows = *band_rows;
@@ -420,7 +450,7 @@ fn forward_in_registers<const W: usize>(band: &[f64], z: &mut [f64]) {
     for (i, row) in band.chunks_exact(W).enumerate() {
         let mut acc = z[W + i];
         for t in 0..W {
-            acc -= row[t] * window[t];
+            acc = (-row[t]).mul_add(window[t], acc);
         }
         z[W + i] = acc;
         window = std::array::from_fn(|t| if t + 1 < W { window[t + 1] } else { acc });
@@ -438,7 +468,7 @@ fn backward_in_registers<const W: usize>(band: &[f64], z: &mut [f64], rows: usiz
     for (row, i) in band.rchunks_exact(W).zip((0..rows).rev()) {
         z[W + i] = current;
         for t in 0..W {
-            window[t] -= row[t] * current;
+            window[t] = (-row[t]).mul_add(current, window[t]);
         }
         let next = window[W - 1];
         let incoming = if i > 0 { z[i - 1] } else { 0.0 };

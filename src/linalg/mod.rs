@@ -39,8 +39,11 @@
 //!   products, and faer's general sparse Cholesky factorization (the tests' reference);
 //! - [`envelope`]: the envelope (skyline) Cholesky factorization the time step solves with, as
 //!   a structure (symbolic, once per pattern) and factors on it (numeric, once per matrix);
-//! - [`dense`]: small dense solves on preallocated memory.
+//! - [`dense`]: small dense solves on preallocated memory;
+//! - [`lanes`]: kernels on SIMD lanes, the instruction set chosen at run time, the same bits on
+//!   every machine.
 
 pub mod dense;
 pub mod envelope;
+pub mod lanes;
 pub mod sparse;

@@ -34,6 +34,7 @@ use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
 
 use crate::error::{Error, Result};
+use crate::linalg::lanes::Isa;
 
 /// One of the three matrices of [`MassDampingStiffness`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -91,6 +92,8 @@ pub struct MassDampingStiffness {
     mass_damping: Vec<[f64; 2]>,
     /// The same `[m, c]` as a symmetric band, when the DOF order makes one (the track's ring order).
     band: Option<MassDampingBand>,
+    /// The instruction set of the band product.
+    isa: Isa,
 }
 
 /// The lower triangle of `[M, C]` as a band of fixed width `w` (row `i`: columns `i - w ..= i`,
@@ -126,7 +129,31 @@ impl MassDampingBand {
         (far.len() <= n).then_some(Self { w, rows, far })
     }
 
+    /// [`Self::mul_add_any_width`] compiled for AVX2 (the same operations: the same bits).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    fn mul_add_avx2(&self, x: &[[f64; 2]], y: &mut [f64]) {
+        self.mul_add_any_width(x, y)
+    }
+
+    /// `y += [M, C] x` (both triangles), for the band's width.
+    #[inline(always)]
+    fn mul_add_any_width(&self, x: &[[f64; 2]], y: &mut [f64]) {
+        match self.w {
+            1 => self.mul_add::<1>(x, y),
+            2 => self.mul_add::<2>(x, y),
+            3 => self.mul_add::<3>(x, y),
+            4 => self.mul_add::<4>(x, y),
+            5 => self.mul_add::<5>(x, y),
+            6 => self.mul_add::<6>(x, y),
+            7 => self.mul_add::<7>(x, y),
+            8 => self.mul_add::<8>(x, y),
+            _ => self.mul_add::<0>(x, y),
+        }
+    }
+
     /// `y += [M, C] x` (both triangles).
+    #[inline(always)]
     fn mul_add<const W: usize>(&self, x: &[[f64; 2]], y: &mut [f64]) {
         let w = if W == 0 { self.w } else { W };
         let n = y.len();
@@ -222,12 +249,18 @@ impl MassDampingStiffness {
         }
         let mass_damping: Vec<[f64; 2]> = values.iter().map(|v| [v[0], v[1]]).collect();
         let band = MassDampingBand::new(n, &col_ptr, &row_idx, &mass_damping);
-        Self { n, col_ptr, row_idx, values, mass_damping, band }
+        Self { n, col_ptr, row_idx, values, mass_damping, band, isa: Isa::detect() }
     }
 
     /// Dimension.
     pub fn n(&self) -> usize {
         self.n
+    }
+
+    /// Runs the step's product with `isa` (by default the fastest the CPU has); every
+    /// instruction set gives the same bits, and one the CPU lacks falls back to [`Isa::Portable`].
+    pub fn set_isa(&mut self, isa: Isa) {
+        self.isa = isa.available();
     }
 
     /// Number of stored entries.
@@ -259,16 +292,11 @@ impl MassDampingStiffness {
             for (yk, pk) in y.iter_mut().zip(p).take(self.n) {
                 *yk = beta * pk;
             }
-            match band.w {
-                1 => band.mul_add::<1>(x, y),
-                2 => band.mul_add::<2>(x, y),
-                3 => band.mul_add::<3>(x, y),
-                4 => band.mul_add::<4>(x, y),
-                5 => band.mul_add::<5>(x, y),
-                6 => band.mul_add::<6>(x, y),
-                7 => band.mul_add::<7>(x, y),
-                8 => band.mul_add::<8>(x, y),
-                _ => band.mul_add::<0>(x, y),
+            match self.isa {
+                #[cfg(target_arch = "x86_64")]
+                // SAFETY: `Isa::Avx2Fma` is only made by `Isa::detect` on a CPU with AVX2 and FMA.
+                Isa::Avx2Fma => unsafe { band.mul_add_avx2(x, y) },
+                _ => band.mul_add_any_width(x, y),
             }
             return;
         }

@@ -25,14 +25,15 @@ pub(super) fn columns(factor: &EnvelopeCholesky, gaps: &[GapSpring]) -> Vec<f64>
 /// Fills the compliance of the gap supports (unknowns `nw..`) with the wheels and each other, and
 /// their free compressions. A gap's force `G` pushes its mass up, a wheel's `F` the rail down:
 /// `W[wheel i][gap g] = -N(x_i) A^-1 e_g`, `W[gap g][gap h] = (A^-1)[s_g, s_h]`, and
-/// `delta0_g = u_free[s_g] - gap_g`.
+/// `delta0_g = u_free[s_g] - gap_g` with `u_free[s_g] = (A^-1 e_g) . rhs`.
 pub(super) fn fill_compliance(gaps: &[GapSpring], columns: &[f64], w: &mut Work, nw: usize) {
     let n = nw + gaps.len();
     let ndof = w.u_new.len();
     for (g, gap) in gaps.iter().enumerate() {
         let column = &columns[g * ndof..(g + 1) * ndof];
         let row = nw + g;
-        w.delta0[row] = w.u_new[gap.dof] - gap.gap_m;
+        // the free displacement of the gap's mass, e_g . A^-1 rhs = (A^-1 e_g) . rhs
+        w.delta0[row] = column.iter().zip(&w.rhs).map(|(c, r)| c * r).sum::<f64>() - gap.gap_m;
         for i in 0..nw {
             let c = -w.points_new[i].interpolate(column);
             w.compliance[i * n + row] = c;

@@ -617,12 +617,13 @@ impl Simulation {
         }
     }
 
-    /// The track's free response to its history and to the old contact forces: the rail under
-    /// each wheel, and the rail compliance between the wheels (zero on a rigid track).
+    /// The track's free response to its history and to the old contact forces: its right-hand
+    /// side, the rail under each wheel (from the columns of the inverse: no solve), and the rail
+    /// compliance between the wheels (zero on a rigid track).
     fn track_free_response(&mut self, h: &Hht) {
         let nw = self.model.vehicle.wheels.len();
         let w = &mut self.work;
-        if let (Some(t), Some((factor, compliance))) = (&self.model.track, &self.op.track) {
+        if let (Some(t), Some((_, compliance))) = (&self.model.track, &self.op.track) {
             self.track.history_without_k(h, &mut w.x_mass_damping);
             t.matrices.mul_mass_damping(&w.x_mass_damping, h.previous_rhs_weight(), &w.rhs, &mut w.rhs_next);
             std::mem::swap(&mut w.rhs, &mut w.rhs_next);
@@ -637,11 +638,10 @@ impl Simulation {
             for (g, f) in t.gaps.iter().zip(&self.forces[nw..]) {
                 w.rhs[g.dof] += h.alpha * f;
             }
-            w.u_new.copy_from_slice(&w.rhs);
-            factor.solve_in_place(&mut w.u_new, &mut w.solve);
+            // the rail under the wheels from the columns of the inverse, not a solve
             let n = self.forces.len();
             for i in 0..nw {
-                w.rail_free[i] = w.points_new[i].interpolate(&w.u_new);
+                w.rail_free[i] = compliance.deflection(&w.points_new[i], &w.rhs);
                 for j in i..nw {
                     let g = compliance.between(&w.points_new[i], &w.points_new[j]);
                     w.compliance[i * n + j] = g;
