@@ -78,16 +78,18 @@ fn rail_dofs_are_numbered_along_the_ring() {
 
 /// The step's mass/damping product on the band (sparse.rs) equals the plain products by columns.
 #[test]
-fn band_product_equals_the_column_products_on_every_paper_track() {
+fn ring_product_equals_the_column_products_on_every_paper_track() {
     for kind in TrackKind::PAPER {
         let t = track(kind);
         let n = t.ndof;
         let xm: Vec<f64> = (0..n).map(|i| ((i * 31) % 17) as f64 - 8.0).collect();
         let xc: Vec<f64> = (0..n).map(|i| ((i * 7) % 13) as f64 * 0.5 - 3.0).collect();
         let p: Vec<f64> = (0..n).map(|i| (i % 5) as f64).collect();
-        let pairs: Vec<[f64; 2]> = xm.iter().zip(&xc).map(|(&a, &b)| [a, b]).collect();
+        let mut x = t.matrices.product_vectors();
+        x.interiors_mut().0.copy_from_slice(&xm);
+        x.interiors_mut().1.copy_from_slice(&xc);
         let mut y = vec![0.0; n];
-        t.matrices.mul_mass_damping(&pairs, 0.25, &p, &mut y);
+        t.matrices.mul_mass_damping(&mut x, 0.25, &p, &mut y);
         let (mut m, mut c) = (vec![0.0; n], vec![0.0; n]);
         t.matrices.mul_one(MatrixKind::Mass, &xm, &mut m);
         t.matrices.mul_one(MatrixKind::Damping, &xc, &mut c);
@@ -121,12 +123,14 @@ fn every_instruction_set_gives_the_same_bits() {
         factor.set_isa(Isa::Portable);
         factor.solve_in_place(&mut x_portable, &mut work);
         assert!(x_fast.iter().zip(&x_portable).all(|(p, q)| p.to_bits() == q.to_bits()), "{n} DOFs: the solve");
-        let pairs: Vec<[f64; 2]> = b.iter().map(|&v| [v, 0.5 - v]).collect();
+        let mut x = t.matrices.product_vectors();
+        x.interiors_mut().0.copy_from_slice(&b);
+        x.interiors_mut().1.iter_mut().zip(&b).for_each(|(c, v)| *c = 0.5 - v);
         let (mut y_fast, mut y_portable) = (vec![0.0; n], vec![0.0; n]);
         t.matrices.set_isa(fast);
-        t.matrices.mul_mass_damping(&pairs, 0.3, &b, &mut y_fast);
+        t.matrices.mul_mass_damping(&mut x, 0.3, &b, &mut y_fast);
         t.matrices.set_isa(Isa::Portable);
-        t.matrices.mul_mass_damping(&pairs, 0.3, &b, &mut y_portable);
+        t.matrices.mul_mass_damping(&mut x, 0.3, &b, &mut y_portable);
         assert!(y_fast.iter().zip(&y_portable).all(|(p, q)| p.to_bits() == q.to_bits()), "{n} DOFs: the product");
     }
 }

@@ -8,9 +8,21 @@
 //! assert_eq!(b, [1.0, 2.0]);
 //! ```
 
+use super::lanes::{dispatch, Isa};
+
 /// Solves `a x = b` in place (`a` row-major `n x n`, overwritten; `b` becomes `x`) by Gaussian
 /// elimination with partial pivoting. Returns `false` for a singular matrix. Allocates nothing.
 pub fn solve_in_place(a: &mut [f64], n: usize, b: &mut [f64]) -> bool {
+    solve_in_place_with(Isa::Portable, a, n, b)
+}
+
+dispatch! {
+    /// [`solve_in_place`] with the instruction set `isa` (the same operations: the same bits).
+    pub fn solve_in_place_with => solve_kernel(a: &mut [f64], n: usize, b: &mut [f64]) -> bool
+}
+
+#[inline(always)]
+fn solve_kernel(a: &mut [f64], n: usize, b: &mut [f64]) -> bool {
     for col in 0..n {
         let (mut piv, mut best) = (col, a[col * n + col].abs());
         for r in col + 1..n {
@@ -65,5 +77,18 @@ mod tests {
         }
         let mut s = [1.0, 2.0, 2.0, 4.0];
         assert!(!super::solve_in_place(&mut s, 2, &mut [1.0, 1.0]));
+    }
+
+    /// The instruction set of this machine gives the portable solve's bits.
+    #[test]
+    fn every_instruction_set_gives_the_same_bits() {
+        let n = 14;
+        let a: Vec<f64> =
+            (0..n * n).map(|k| ((k * 7919) % 103) as f64 / 17.0 + if k % (n + 1) == 0 { 9.0 } else { 0.0 }).collect();
+        let b: Vec<f64> = (0..n).map(|k| k as f64 - 6.5).collect();
+        let (mut a1, mut b1, mut a2, mut b2) = (a.clone(), b.clone(), a, b);
+        assert!(super::solve_in_place_with(super::Isa::Portable, &mut a1, n, &mut b1));
+        assert!(super::solve_in_place_with(super::Isa::detect(), &mut a2, n, &mut b2));
+        assert!(b1.iter().zip(&b2).all(|(p, q)| p.to_bits() == q.to_bits()));
     }
 }

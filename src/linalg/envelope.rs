@@ -73,6 +73,8 @@ pub struct EnvelopeStructure {
     /// Band width: band row `i` holds columns `i - w .. i`.
     w: usize,
     band_rows: usize,
+    /// `order` is `0..n` (the track's ring numbering): the solves read and write in place.
+    identity_order: bool,
 }
 
 impl EnvelopeStructure {
@@ -84,7 +86,8 @@ impl EnvelopeStructure {
         let start = row_starts(&first);
         let slots = slots(pattern, &position, &first, &start);
         let (band_rows, w) = band_split(&first);
-        Ok(Self { order: order.to_vec(), first, start, slots, w, band_rows })
+        let identity_order = order.iter().enumerate().all(|(k, &d)| k == d);
+        Ok(Self { order: order.to_vec(), first, start, slots, w, band_rows, identity_order })
     }
 
     /// Dimension.
@@ -211,6 +214,9 @@ pub struct EnvelopeCholesky {
     /// serves both substitutions (the back substitution solves for `L[j, j] x_j`), so each solve
     /// reads the factor twice from cache, not two factors.
     band: Vec<f64>,
+    /// The band by columns for the back substitution: row `j` holds `L[j + w - t, j] / L[j + w - t, j + w - t]`
+    /// for `t` in `0..w` (zero past the band rows), the farthest first.
+    band_by_columns: Vec<f64>,
     full: Vec<f64>,
     /// `1 / L[k, k]`.
     inv_diag: Vec<f64>,
@@ -227,6 +233,7 @@ impl EnvelopeCholesky {
             envelope: vec![0.0; s.envelope_len()],
             diag: vec![0.0; s.n()],
             band: vec![0.0; s.band_rows * s.w],
+            band_by_columns: vec![0.0; s.band_rows * s.w],
             full: vec![0.0; s.full_len()],
             inv_diag: vec![0.0; s.n()],
             isa: Isa::detect(),
@@ -308,6 +315,13 @@ impl EnvelopeCholesky {
                 *x = (i + t).checked_sub(w).map_or(0.0, |j| entry(i, j));
             }
         }
+        let band = &self.band;
+        for (j, row) in self.band_by_columns.chunks_exact_mut(w).enumerate() {
+            for (t, x) in row.iter_mut().enumerate() {
+                let i = j + w - t;
+                *x = if i < band_rows { band[i * w + t] } else { 0.0 };
+            }
+        }
         let full = (band_rows..n).flat_map(|i| (0..i).map(move |j| (i, j)));
         for (x, (i, j)) in self.full.iter_mut().zip(full) {
             *x = entry(i, j);
@@ -387,8 +401,14 @@ impl EnvelopeCholesky {
         let n = order.len();
         let (pad, y) = work.split_at_mut(w);
         pad.iter_mut().for_each(|x| *x = 0.0);
-        for ((yk, &d), s) in y.iter_mut().zip(order).zip(&self.inv_diag) {
-            *yk = rhs[d] * s;
+        if self.structure.identity_order {
+            for ((yk, r), s) in y.iter_mut().zip(&*rhs).zip(&self.inv_diag) {
+                *yk = r * s;
+            }
+        } else {
+            for ((yk, &d), s) in y.iter_mut().zip(order).zip(&self.inv_diag) {
+                *yk = rhs[d] * s;
+            }
         }
         let z = work;
         // L z = b: z_i = b_i / L_ii - sum_j (L_ij / L_ii) z_j; band row i reads z[i - w .. i],
@@ -420,9 +440,9 @@ impl EnvelopeCholesky {
                 *zj -= l * yi;
             }
         }
-        // Likewise the unknowns each band row updates.
+        // The band rows: y_j from the w unknowns after it, held in registers (the band by columns).
         if W > 0 {
-            backward_in_registers::<W>(&self.band, z, band_rows);
+            backward_in_registers::<W>(&self.band_by_columns, z);
         } else {
             for (i, row) in self.band.chunks_exact(w).enumerate().rev() {
                 let (before, at) = z.split_at_mut(w + i);
@@ -432,11 +452,14 @@ impl EnvelopeCholesky {
                 }
             }
         }
-        for (zk, s) in z[w..].iter_mut().zip(&self.inv_diag) {
-            *zk *= s;
-        }
-        for (zk, &d) in z[w..].iter().zip(order) {
-            rhs[d] = *zk;
+        if self.structure.identity_order {
+            for ((r, zk), s) in rhs.iter_mut().zip(&z[w..]).zip(&self.inv_diag) {
+                *r = zk * s;
+            }
+        } else {
+            for ((zk, &d), s) in z[w..].iter().zip(order).zip(&self.inv_diag) {
+                rhs[d] = zk * s;
+            }
         }
     }
 }
@@ -457,23 +480,21 @@ fn forward_in_registers<const W: usize>(band: &[f64], z: &mut [f64]) {
     }
 }
 
-/// Back substitution of the band rows (the full rows done), with the `W` unknowns that row `i`
-/// updates held in registers: one load and one store a row.
+/// Back substitution of the band rows (the full rows done) by columns of `L`: `y_j = z_j - sum_t
+/// band_by_columns[j][t] y_{j + w - t}`, from the last row up, with the `W` unknowns after row `j`
+/// in registers; the farthest is taken first, the nearest (the one just found) last, so that one
+/// fused multiply-add a row is on the recurrence's path.
 #[inline(always)]
-fn backward_in_registers<const W: usize>(band: &[f64], z: &mut [f64], rows: usize) {
-    let Some(last) = rows.checked_sub(1) else { return };
-    let mut window: [f64; W] = std::array::from_fn(|t| z[last + t]); // y[i - W .. i] = work[i .. i + W]
-    let mut current = z[W + last];
-    // from the last row up, its index counted down (not recomputed from the rows left)
-    for (row, i) in band.rchunks_exact(W).zip((0..rows).rev()) {
-        z[W + i] = current;
+fn backward_in_registers<const W: usize>(band_by_columns: &[f64], z: &mut [f64]) {
+    // y[j + W - t] for the row below: past the band rows the columns are zero
+    let mut window = [0.0f64; W];
+    for (j, row) in band_by_columns.chunks_exact(W).enumerate().rev() {
+        let mut acc = z[W + j];
         for t in 0..W {
-            window[t] = (-row[t]).mul_add(current, window[t]);
+            acc = (-row[t]).mul_add(window[t], acc);
         }
-        let next = window[W - 1];
-        let incoming = if i > 0 { z[i - 1] } else { 0.0 };
-        window = std::array::from_fn(|t| if t == 0 { incoming } else { window[t - 1] });
-        current = next;
+        z[W + j] = acc;
+        window = std::array::from_fn(|t| if t + 1 < W { window[t + 1] } else { acc });
     }
 }
 

@@ -49,7 +49,6 @@ impl Isa {
 
 /// Defines `pub fn $name(isa: Isa, args...) -> R` that runs `$kernel` (an `#[inline(always)]`
 /// function) compiled for `isa`.
-#[allow(unused_macros)]
 macro_rules! dispatch {
     ($(#[$doc:meta])* $vis:vis fn $name:ident => $kernel:ident ($($arg:ident : $ty:ty),*) -> $ret:ty) => {
         $(#[$doc])*
@@ -69,7 +68,6 @@ macro_rules! dispatch {
         }
     };
 }
-#[allow(unused_imports)]
 pub(crate) use dispatch;
 
 /// Lanes of the sums: two AVX2 registers.
@@ -79,17 +77,23 @@ const LANES: usize = 8;
 pub fn pair_dot(isa: Isa, s: [f64; 2], a: &[f64], b: &[f64], r: &[f64]) -> f64 {
     let n = a.len().min(b.len()).min(r.len());
     let (a, b, r) = (&a[..n], &b[..n], &r[..n]);
-    let (lanes, done) = match isa {
+    match isa {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: `Isa::Avx2Fma` is only made by `Isa::detect` on a CPU with AVX2 and FMA.
-        Isa::Avx2Fma => unsafe { pair_dot_lanes_avx2(s, a, b, r) },
-        _ => pair_dot_lanes(s, a, b, r),
-    };
-    let mut sum = sum_lanes(&lanes);
-    for k in done..n {
-        sum = s[1].mul_add(b[k], s[0] * a[k]).mul_add(r[k], sum);
+        Isa::Avx2Fma => unsafe { pair_dot_avx2(s, a, b, r) },
+        _ => {
+            let lanes = pair_dot_lanes(s, a, b, r);
+            pair_dot_finish(s, a, b, r, &lanes)
+        }
     }
-    sum
+}
+
+/// [`pair_dot`] in AVX2 registers, its last terms too.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn pair_dot_avx2(s: [f64; 2], a: &[f64], b: &[f64], r: &[f64]) -> f64 {
+    let lanes = pair_dot_lanes_avx2(s, a, b, r);
+    pair_dot_finish(s, a, b, r, &lanes)
 }
 
 /// The lanes' partial sums in a fixed order.
@@ -98,7 +102,18 @@ fn sum_lanes(acc: &[f64; LANES]) -> f64 {
     ((acc[0] + acc[4]) + (acc[1] + acc[5])) + ((acc[2] + acc[6]) + (acc[3] + acc[7]))
 }
 
+/// The lanes' sums `(partial sums, length covered)` combined, and the terms after them.
+#[inline(always)]
+fn pair_dot_finish(s: [f64; 2], a: &[f64], b: &[f64], r: &[f64], lanes: &([f64; LANES], usize)) -> f64 {
+    let mut sum = sum_lanes(&lanes.0);
+    for k in lanes.1..a.len() {
+        sum = s[1].mul_add(b[k], s[0] * a[k]).mul_add(r[k], sum);
+    }
+    sum
+}
+
 /// The partial sums of [`pair_dot`] over its whole chunks of [`LANES`], and the length they cover.
+#[inline(always)]
 fn pair_dot_lanes(s: [f64; 2], a: &[f64], b: &[f64], r: &[f64]) -> ([f64; LANES], usize) {
     let mut acc = [0.0f64; LANES];
     for ((x, y), z) in a.chunks_exact(LANES).zip(b.chunks_exact(LANES)).zip(r.chunks_exact(LANES)) {
@@ -112,6 +127,7 @@ fn pair_dot_lanes(s: [f64; 2], a: &[f64], b: &[f64], r: &[f64]) -> ([f64; LANES]
 /// [`pair_dot_lanes`] in AVX2 registers, operation for operation.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
+#[inline]
 fn pair_dot_lanes_avx2(s: [f64; 2], a: &[f64], b: &[f64], r: &[f64]) -> ([f64; LANES], usize) {
     use std::arch::x86_64::*;
     let (s0, s1) = (_mm256_set1_pd(s[0]), _mm256_set1_pd(s[1]));

@@ -40,10 +40,13 @@
 //! - [`envelope`]: the envelope (skyline) Cholesky factorization the time step solves with, as
 //!   a structure (symbolic, once per pattern) and factors on it (numeric, once per matrix);
 //! - [`dense`]: small dense solves on preallocated memory;
+//! - [`ring_product`]: the time step's product with the mass and damping matrices, by the
+//!   cyclic diagonals of the ring;
 //! - [`lanes`]: kernels on SIMD lanes, the instruction set chosen at run time, the same bits on
 //!   every machine.
 
 pub mod dense;
 pub mod envelope;
 pub mod lanes;
+pub mod ring_product;
 pub mod sparse;

@@ -35,6 +35,7 @@ use faer::{Conj, MatMut, Par, Side};
 
 use crate::error::{Error, Result};
 use crate::linalg::lanes::Isa;
+use crate::linalg::ring_product::{RingDiagonals, RingVectors};
 
 /// One of the three matrices of [`MassDampingStiffness`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -90,111 +91,9 @@ pub struct MassDampingStiffness {
     values: Vec<[f64; 3]>,
     /// `[m, c]` for every stored entry (the step's product needs only these).
     mass_damping: Vec<[f64; 2]>,
-    /// The same `[m, c]` as a symmetric band, when the DOF order makes one (the track's ring order).
-    band: Option<MassDampingBand>,
-    /// The instruction set of the band product.
-    isa: Isa,
-}
-
-/// The lower triangle of `[M, C]` as a band of fixed width `w` (row `i`: columns `i - w ..= i`,
-/// zero-padded), and the few entries outside it (the ring's closure), for the step's product.
-#[derive(Clone, Debug)]
-struct MassDampingBand {
-    w: usize,
-    rows: Vec<[f64; 2]>,
-    /// `(i, j, [m, c])` with `j < i - w`.
-    far: Vec<(usize, usize, [f64; 2])>,
-}
-
-impl MassDampingBand {
-    /// Widest band kept; entries farther from the diagonal go to `far`.
-    const MAX_WIDTH: usize = 16;
-
-    fn new(n: usize, col_ptr: &[usize], row_idx: &[usize], md: &[[f64; 2]]) -> Option<Self> {
-        let lower = || {
-            (0..n)
-                .flat_map(move |c| (col_ptr[c]..col_ptr[c + 1]).map(move |k| (row_idx[k], c, md[k])))
-                .filter(|&(r, c, _)| r >= c)
-        };
-        let w = lower().map(|(r, c, _)| r - c).filter(|&d| d <= Self::MAX_WIDTH).max().unwrap_or(0).max(1);
-        let mut rows = vec![[0.0; 2]; n * (w + 1)];
-        let mut far = Vec::new();
-        for (r, c, v) in lower() {
-            if r - c <= w {
-                rows[r * (w + 1) + w - (r - c)] = v;
-            } else {
-                far.push((r, c, v));
-            }
-        }
-        (far.len() <= n).then_some(Self { w, rows, far })
-    }
-
-    /// [`Self::mul_add_any_width`] compiled for AVX2 (the same operations: the same bits).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2,fma")]
-    fn mul_add_avx2(&self, x: &[[f64; 2]], y: &mut [f64]) {
-        self.mul_add_any_width(x, y)
-    }
-
-    /// `y += [M, C] x` (both triangles), for the band's width.
-    #[inline(always)]
-    fn mul_add_any_width(&self, x: &[[f64; 2]], y: &mut [f64]) {
-        match self.w {
-            1 => self.mul_add::<1>(x, y),
-            2 => self.mul_add::<2>(x, y),
-            3 => self.mul_add::<3>(x, y),
-            4 => self.mul_add::<4>(x, y),
-            5 => self.mul_add::<5>(x, y),
-            6 => self.mul_add::<6>(x, y),
-            7 => self.mul_add::<7>(x, y),
-            8 => self.mul_add::<8>(x, y),
-            _ => self.mul_add::<0>(x, y),
-        }
-    }
-
-    /// `y += [M, C] x` (both triangles).
-    #[inline(always)]
-    fn mul_add<const W: usize>(&self, x: &[[f64; 2]], y: &mut [f64]) {
-        let w = if W == 0 { self.w } else { W };
-        let n = y.len();
-        let pair = |v: &[f64; 2], x: &[f64; 2]| v[0] * x[0] + v[1] * x[1];
-        // the first W rows (all rows without a compile-time width) entry by entry, the rest with
-        // y[i - W .. i] in registers: each row adds to them and stores only the one that is final,
-        // so that no row reads back what the rows just before it stored
-        let windowed = W > 0 && n > W;
-        for (i, row) in self.rows.chunks_exact(w + 1).enumerate().take(if windowed { W } else { n }) {
-            for (t, v) in row.iter().enumerate().skip(w.saturating_sub(i)) {
-                let j = i + t - w;
-                y[i] += pair(v, &x[j]);
-                if j != i {
-                    y[j] += pair(v, &x[i]);
-                }
-            }
-        }
-        if windowed {
-            let mut window: [f64; W] = std::array::from_fn(|t| y[t]);
-            for (i, row) in self.rows.chunks_exact(W + 1).enumerate().skip(W) {
-                let xi = x[i];
-                let xs = &x[i - W..=i];
-                let mut acc = [0.0; 2];
-                for t in 0..=W {
-                    acc[0] += row[t][0] * xs[t][0];
-                    acc[1] += row[t][1] * xs[t][1];
-                }
-                for t in 0..W {
-                    window[t] += row[t][0] * xi[0] + row[t][1] * xi[1];
-                }
-                y[i - W] = window[0];
-                let yi = y[i] + acc[0] + acc[1];
-                window = std::array::from_fn(|t| if t + 1 < W { window[t + 1] } else { yi });
-            }
-            y[n - W..].copy_from_slice(&window);
-        }
-        for &(i, j, v) in &self.far {
-            y[i] += pair(&v, &x[j]);
-            y[j] += pair(&v, &x[i]);
-        }
-    }
+    /// The same `[m, c]` by cyclic diagonals, when the DOF order makes a band round a ring (the
+    /// track's ring order).
+    ring: Option<RingDiagonals>,
 }
 
 impl MassDampingStiffness {
@@ -248,8 +147,10 @@ impl MassDampingStiffness {
             col_ptr[c + 1] += col_ptr[c];
         }
         let mass_damping: Vec<[f64; 2]> = values.iter().map(|v| [v[0], v[1]]).collect();
-        let band = MassDampingBand::new(n, &col_ptr, &row_idx, &mass_damping);
-        Self { n, col_ptr, row_idx, values, mass_damping, band, isa: Isa::detect() }
+        let (cp, ri) = (&col_ptr, &row_idx);
+        let columns = (0..n).flat_map(|c| (cp[c]..cp[c + 1]).map(move |k| (ri[k], c)));
+        let ring = RingDiagonals::new(n, columns.zip(&mass_damping).map(|((r, c), v)| (r, c, *v)));
+        Self { n, col_ptr, row_idx, values, mass_damping, ring }
     }
 
     /// Dimension.
@@ -260,7 +161,14 @@ impl MassDampingStiffness {
     /// Runs the step's product with `isa` (by default the fastest the CPU has); every
     /// instruction set gives the same bits, and one the CPU lacks falls back to [`Isa::Portable`].
     pub fn set_isa(&mut self, isa: Isa) {
-        self.isa = isa.available();
+        if let Some(ring) = &mut self.ring {
+            ring.set_isa(isa);
+        }
+    }
+
+    /// The work memory of [`Self::mul_mass_damping`]'s `x_m` and `x_c`.
+    pub fn product_vectors(&self) -> RingVectors {
+        RingVectors::new(self.n, self.ring.as_ref().map_or(0, RingDiagonals::reach))
     }
 
     /// Number of stored entries.
@@ -286,28 +194,21 @@ impl MassDampingStiffness {
         })
     }
 
-    /// `y = M x[.][0] + C x[.][1] + beta p`: the time step's product (see [`crate::solver::hht`]).
-    pub fn mul_mass_damping(&self, x: &[[f64; 2]], beta: f64, p: &[f64], y: &mut [f64]) {
-        if let Some(band) = &self.band {
-            for (yk, pk) in y.iter_mut().zip(p).take(self.n) {
-                *yk = beta * pk;
-            }
-            match self.isa {
-                #[cfg(target_arch = "x86_64")]
-                // SAFETY: `Isa::Avx2Fma` is only made by `Isa::detect` on a CPU with AVX2 and FMA.
-                Isa::Avx2Fma => unsafe { band.mul_add_avx2(x, y) },
-                _ => band.mul_add_any_width(x, y),
-            }
+    /// `y = M x_m + C x_c + beta p`, `x` holding `x_m` and `x_c` ([`Self::product_vectors`]): the
+    /// time step's product (see [`crate::solver::hht`]). Allocates nothing.
+    pub fn mul_mass_damping(&self, x: &mut RingVectors, beta: f64, p: &[f64], y: &mut [f64]) {
+        if let Some(ring) = &self.ring {
+            ring.mul(x, beta, p, y);
             return;
         }
+        let (xm, xc) = x.interiors();
         for (col, y_col) in y.iter_mut().enumerate().take(self.n) {
             let range = self.col_ptr[col]..self.col_ptr[col + 1];
             // the mass and damping sums apart: two independent chains (one SIMD pair)
             let mut acc = [0.0f64; 2];
             for (&r, v) in self.row_idx[range.clone()].iter().zip(&self.mass_damping[range]) {
-                let xr = x[r];
-                acc[0] += v[0] * xr[0];
-                acc[1] += v[1] * xr[1];
+                acc[0] += v[0] * xm[r];
+                acc[1] += v[1] * xc[r];
             }
             *y_col = beta * p[col] + acc[0] + acc[1];
         }
@@ -437,15 +338,17 @@ mod tests {
     use super::*;
 
     #[test]
-    fn band_product_of_a_wide_band_equals_the_column_products() {
+    fn ring_product_of_a_wide_band_equals_the_column_products() {
         let m = crate::linalg::envelope::tests::wide_band(60);
-        assert!(m.band.as_ref().is_some_and(|b| b.w > 8), "the width is not compiled in");
-        let pairs: Vec<[f64; 2]> = (0..60).map(|i| [(i % 5) as f64 - 2.0, (i % 3) as f64]).collect();
+        assert!(m.ring.as_ref().is_some_and(|r| r.reach() == 10), "a ring band 10 wide");
+        let xm: Vec<f64> = (0..60).map(|i| (i % 5) as f64 - 2.0).collect();
+        let xc: Vec<f64> = (0..60).map(|i| (i % 3) as f64).collect();
         let p: Vec<f64> = (0..60).map(|i| i as f64 * 0.1).collect();
+        let mut x = m.product_vectors();
+        x.interiors_mut().0.copy_from_slice(&xm);
+        x.interiors_mut().1.copy_from_slice(&xc);
         let mut y = vec![0.0; 60];
-        m.mul_mass_damping(&pairs, 2.0, &p, &mut y);
-        let xm: Vec<f64> = pairs.iter().map(|v| v[0]).collect();
-        let xc: Vec<f64> = pairs.iter().map(|v| v[1]).collect();
+        m.mul_mass_damping(&mut x, 2.0, &p, &mut y);
         let (mut a, mut b) = (vec![0.0; 60], vec![0.0; 60]);
         m.mul_one(MatrixKind::Mass, &xm, &mut a);
         m.mul_one(MatrixKind::Damping, &xc, &mut b);
@@ -506,9 +409,11 @@ mod tests {
         close(&y, &(&a * &xd), "(4 M + 2 C + K) x");
         // the step's product: M x_m + C x_c + beta p
         let xc: Vec<f64> = x.iter().map(|v| 0.5 - v).collect();
-        let pairs: Vec<[f64; 2]> = x.iter().zip(&xc).map(|(&a, &b)| [a, b]).collect();
         let p: Vec<f64> = (0..n).map(|i| i as f64 - 2.0).collect();
-        m.mul_mass_damping(&pairs, 0.5, &p, &mut y);
+        let mut vectors = m.product_vectors();
+        vectors.interiors_mut().0.copy_from_slice(&x);
+        vectors.interiors_mut().1.copy_from_slice(&xc);
+        m.mul_mass_damping(&mut vectors, 0.5, &p, &mut y);
         let expect =
             &dense[0] * &xd + &dense[1] * DVector::from_column_slice(&xc) + DVector::from_column_slice(&p) * 0.5;
         close(&y, &expect, "M x_m + C x_c + p / 2");

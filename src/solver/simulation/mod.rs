@@ -22,6 +22,8 @@ use crate::limits::{
 };
 use crate::linalg::dense;
 use crate::linalg::envelope::EnvelopeCholesky;
+use crate::linalg::lanes::Isa;
+use crate::linalg::ring_product::RingVectors;
 use crate::model::Model;
 use crate::output::{CarbodyOutput, StepOutput, WheelOutput};
 use crate::scenario::Scenario;
@@ -105,25 +107,62 @@ impl Motion {
         }
     }
 
-    /// Writes `(x'_m, x'_c)` per DOF (the stiffness term is carried by the last right-hand side).
-    fn history_without_k(&self, h: &Hht, x: &mut [[f64; 2]]) {
-        for (j, x) in x.iter_mut().enumerate() {
-            *x = h.history_without_k(self.u[j], self.v[j], self.a[j]);
+    /// Writes `x'_m` and `x'_c` per DOF (the stiffness term is carried by the last right-hand side).
+    fn history_without_k(&self, h: &Hht, x: &mut RingVectors, isa: Isa) {
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx2,fma")]
+        fn with_avx2(m: &Motion, h: &Hht, x: &mut RingVectors) {
+            m.history_without_k_any(h, x)
+        }
+        match isa {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `Isa::Avx2Fma` is only made by `Isa::detect` on a CPU with AVX2 and FMA.
+            Isa::Avx2Fma => unsafe { with_avx2(self, h, x) },
+            _ => self.history_without_k_any(h, x),
+        }
+    }
+
+    /// [`Self::history_without_k`] for the instruction set it is inlined into (elementwise: the
+    /// same bits on each).
+    #[inline(always)]
+    fn history_without_k_any(&self, h: &Hht, x: &mut RingVectors) {
+        let (xm, xc) = x.interiors_mut();
+        let (u, v, a) = (&self.u[..xm.len()], &self.v[..xm.len()], &self.a[..xm.len()]);
+        for j in 0..xm.len() {
+            [xm[j], xc[j]] = h.history_without_k(u[j], v[j], a[j]);
         }
     }
 
     /// Advances to the new displacement `u1`.
-    fn advance(&mut self, h: &Hht, u1: &[f64]) {
-        for (j, &u1) in u1.iter().enumerate() {
-            let (v1, a1) = h.update(u1, self.u[j], self.v[j], self.a[j]);
-            (self.u[j], self.v[j], self.a[j]) = (u1, v1, a1);
+    fn advance(&mut self, h: &Hht, u1: &[f64], isa: Isa) {
+        #[cfg(target_arch = "x86_64")]
+        #[target_feature(enable = "avx2,fma")]
+        fn with_avx2(m: &mut Motion, h: &Hht, u1: &[f64]) {
+            m.advance_any(h, u1)
+        }
+        match isa {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: `Isa::Avx2Fma` is only made by `Isa::detect` on a CPU with AVX2 and FMA.
+            Isa::Avx2Fma => unsafe { with_avx2(self, h, u1) },
+            _ => self.advance_any(h, u1),
+        }
+    }
+
+    /// [`Self::advance`] for the instruction set it is inlined into (elementwise: the same bits).
+    #[inline(always)]
+    fn advance_any(&mut self, h: &Hht, u1: &[f64]) {
+        let n = u1.len();
+        let (u, v, a) = (&mut self.u[..n], &mut self.v[..n], &mut self.a[..n]);
+        for j in 0..n {
+            let (v1, a1) = h.update(u1[j], u[j], v[j], a[j]);
+            (u[j], v[j], a[j]) = (u1[j], v1, a1);
         }
     }
 }
 
 /// Work memory of a step, allocated once.
 struct Work {
-    x_mass_damping: Vec<[f64; 2]>,
+    x_mass_damping: RingVectors,
     /// The track's right-hand side: after a step, the one that gave the current displacements.
     rhs: Vec<f64>,
     rhs_next: Vec<f64>,
@@ -150,6 +189,8 @@ struct Work {
     jacobian: Vec<f64>,
     /// The irregularity inputs under the wheels at the start of an [`Simulation::advance`].
     wheel_inputs_at_start: Vec<f64>,
+    /// The instruction set of the elementwise loops.
+    isa: Isa,
 }
 
 /// One simulation run: the model, its state and the work memory of the time step.
@@ -247,7 +288,10 @@ impl Simulation {
         let vehicle = Motion::at_rest(vec![0.0; nv]);
         let dv = || DVector::zeros(nv);
         let work = Work {
-            x_mass_damping: vec![[0.0; 2]; ndof],
+            x_mass_damping: match &model.track {
+                Some(t) => t.matrices.product_vectors(),
+                None => RingVectors::new(0, 0),
+            },
             rhs: vec![0.0; ndof],
             rhs_next: vec![0.0; ndof],
             u_new: vec![0.0; ndof],
@@ -271,6 +315,7 @@ impl Simulation {
             compliance: vec![0.0; n * n],
             jacobian: vec![0.0; n * n],
             wheel_inputs_at_start: vec![0.0; nw],
+            isa: Isa::detect(),
         };
         let output = StepOutput {
             time_s: 0.0,
@@ -624,8 +669,8 @@ impl Simulation {
         let nw = self.model.vehicle.wheels.len();
         let w = &mut self.work;
         if let (Some(t), Some((_, compliance))) = (&self.model.track, &self.op.track) {
-            self.track.history_without_k(h, &mut w.x_mass_damping);
-            t.matrices.mul_mass_damping(&w.x_mass_damping, h.previous_rhs_weight(), &w.rhs, &mut w.rhs_next);
+            self.track.history_without_k(h, &mut w.x_mass_damping, w.isa);
+            t.matrices.mul_mass_damping(&mut w.x_mass_damping, h.previous_rhs_weight(), &w.rhs, &mut w.rhs_next);
             std::mem::swap(&mut w.rhs, &mut w.rhs_next);
             // a constant load enters each step's right-hand side once: (1 + alpha) F - alpha F
             w.rhs.iter_mut().zip(&t.settlement_load).for_each(|(r, f)| *r += f);
@@ -757,10 +802,10 @@ impl Simulation {
     fn take_step(&mut self, h: &Hht, x_new: f64) {
         let w = &mut self.work;
         if self.model.track.is_some() {
-            self.track.advance(h, &w.u_new);
+            self.track.advance(h, &w.u_new, w.isa);
         }
         if self.model.vehicle.ndof() > 0 {
-            self.vehicle.advance(h, &w.z_new);
+            self.vehicle.advance(h, &w.z_new, w.isa);
         }
         self.forces.copy_from_slice(&w.force);
         if self.forces[..self.points.len()].iter().any(|&f| f <= 0.0) {
@@ -900,7 +945,7 @@ fn solve_contact(law: &PointLaws<'_>, c1: f64, n: usize, w: &mut Work, old_force
             }
             w.newton_step[i] = -w.residual[i];
         }
-        if !dense::solve_in_place(&mut w.jacobian, n, &mut w.newton_step) {
+        if !dense::solve_in_place_with(w.isa, &mut w.jacobian, n, &mut w.newton_step) {
             return None;
         }
         let mut lambda = 1.0;
