@@ -163,9 +163,11 @@ impl RingDiagonals {
     fn block_avx2_fma(&self, x: &RingVectors, i0: usize, start: [f64; BLOCK], out: &mut [f64]) {
         use std::arch::x86_64::*;
         const REGISTERS: usize = BLOCK / 4;
-        // SAFETY (every load and store below): each pointer is to a slice of BLOCK values, read or
-        // written at 4 r .. 4 r + 4 for r < REGISTERS = BLOCK / 4; unaligned access is allowed.
-        let load = |p: *const f64, r: usize| unsafe { _mm256_loadu_pd(p.add(4 * r)) };
+        let load = |p: *const f64, r: usize| {
+            // SAFETY: every pointer given below is to a slice of BLOCK values, read at
+            // 4 r .. 4 r + 4 for r < REGISTERS = BLOCK / 4; unaligned loads are allowed.
+            unsafe { _mm256_loadu_pd(p.add(4 * r)) }
+        };
         let mut acc: [__m256d; REGISTERS] = std::array::from_fn(|r| load(start.as_ptr(), r));
         for k in 0..self.diagonals.len() {
             let (values, xs) = self.operands(x, k, i0);

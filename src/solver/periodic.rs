@@ -5,7 +5,7 @@
 //! shift by `p` nodes and so does its inverse: `A^-1[a + p, b + p] = A^-1[a, b]`. The columns of
 //! `A^-1` for the rail DOFs of the first period (`2 p` solves, once per time-step size) then give
 //! the compliance between any two rail points, so the contact iteration needs no solve at all.
-//! A track that does not repeat has `p = elements` (all rail columns).
+//! A track that does not repeat has `p = elements` (every node's columns).
 //!
 //! The same columns over every DOF give the rail deflection a right-hand side `b` makes at a
 //! rail point without solving: `N^T A^-1 b = (A^-1 N)^T b`, `A` symmetric. The DOFs are numbered
@@ -37,14 +37,11 @@ use crate::track::RailPoint;
 /// terms it drops are below the rounding of the sum.
 pub const COLUMN_CUTOFF: f64 = 1e-18;
 
-/// Rail rows of the inverse for the rail DOFs of one period, and the columns over every DOF on
-/// their windows.
+/// The columns of the inverse for the rail DOFs of one period, over every DOF, on their windows.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PeriodicCompliance {
     nodes: usize,
     period: usize,
-    /// Column `2 j + t` (node `j < period`, DOF type `t`) holds rows `0..2 nodes`.
-    columns: Vec<f64>,
     /// Track DOFs.
     ndof: usize,
     /// DOFs per period: a shift by `period` nodes adds this to every DOF (modulo `ndof`).
@@ -68,7 +65,6 @@ impl PeriodicCompliance {
         let mut compliance = Self {
             nodes,
             period,
-            columns: vec![0.0; 2 * period * 2 * nodes],
             ndof,
             period_dofs: ndof * period / nodes,
             node_dofs: (0..period).map(|j| rail_dofs[j][0]).collect(),
@@ -83,7 +79,6 @@ impl PeriodicCompliance {
     /// The same for another factor of the track (another step size), on this memory.
     pub fn refill(&mut self, factor: &EnvelopeCholesky, rail_dofs: &[[usize; 2]]) {
         let n = factor.n();
-        let rows = 2 * self.nodes;
         let mut work = vec![0.0; factor.solve_work_len()];
         self.windows.clear();
         self.window_values.clear();
@@ -93,10 +88,6 @@ impl PeriodicCompliance {
                 column.iter_mut().for_each(|x| *x = 0.0);
                 column[rail_dofs[j][t]] = 1.0;
                 factor.solve_in_place(column, &mut work);
-                let b = 2 * j + t;
-                for (r, c) in self.columns[b * rows..(b + 1) * rows].iter_mut().enumerate() {
-                    *c = column[rail_dofs[r / 2][r % 2]];
-                }
             }
             self.keep_window(self.node_dofs[j], &pair);
         }
@@ -126,49 +117,47 @@ impl PeriodicCompliance {
         self.isa = isa.available();
     }
 
-    /// `A^-1` between rail DOF `(node_a, t_a)` and rail DOF `(node_b, t_b)`.
-    #[inline]
-    pub fn entry(&self, node_a: usize, t_a: usize, node_b: usize, t_b: usize) -> f64 {
-        let shift = node_b - node_b % self.period;
-        let nb = node_b - shift;
-        let na = (node_a + self.nodes - shift) % self.nodes;
-        self.columns[(2 * nb + t_b) * 2 * self.nodes + 2 * na + t_a]
-    }
-
-    /// Deflection at point `a` under a unit force at point `b`.
+    /// Deflection at point `a` under a unit force at point `b`: `N_a A^-1 N_b^T`, from the windows
+    /// of the columns at b's DOFs (an entry outside a window is below the cutoff: zero).
     #[inline]
     pub fn between(&self, a: &RailPoint, b: &RailPoint) -> f64 {
-        // the columns of b's nodes, in the first period, and the shift that brings them there
-        // (the rows moved back by it: a conditional subtraction, no division per entry)
+        let n = self.ndof;
         let mut s = 0.0;
         for (b_node, b_shape) in [(b.node, [b.shape[0], b.shape[1]]), (b.next, [b.shape[2], b.shape[3]])] {
             if b_shape == [0.0, 0.0] {
                 continue;
             }
-            let nb = b_node % self.period;
-            let shift = b_node - nb;
-            let row = |node_a: usize| {
-                let na = node_a + self.nodes - shift;
-                if na >= self.nodes {
-                    na - self.nodes
-                } else {
-                    na
-                }
+            let (start, w, theta) = self.window_of(b_node);
+            // a's DOF on the window (a conditional subtraction, no division)
+            let at = |column: &[f64], d: usize| {
+                let k = d + n - start;
+                let k = if k >= n { k - n } else { k };
+                column.get(k).copied().unwrap_or(0.0)
             };
-            let (ra, rn) = (2 * row(a.node), 2 * row(a.next));
-            for (tb, &sb) in b_shape.iter().enumerate() {
+            let [d0, d1, d2, d3] = a.dofs;
+            for (column, &sb) in [w, theta].into_iter().zip(&b_shape) {
                 if sb == 0.0 {
                     continue;
                 }
-                let column = &self.columns[(2 * nb + tb) * 2 * self.nodes..][..2 * self.nodes];
-                let col = a.shape[0] * column[ra]
-                    + a.shape[1] * column[ra + 1]
-                    + a.shape[2] * column[rn]
-                    + a.shape[3] * column[rn + 1];
+                let col = a.shape[0] * at(column, d0)
+                    + a.shape[1] * at(column, d1)
+                    + a.shape[2] * at(column, d2)
+                    + a.shape[3] * at(column, d3);
                 s += sb * col;
             }
         }
         s
+    }
+
+    /// The DOF the window of `node`'s columns starts at, and its `w` and `theta` columns there.
+    #[inline]
+    fn window_of(&self, node: usize) -> (usize, &[f64], &[f64]) {
+        let j = node % self.period;
+        let shift = node / self.period * self.period_dofs;
+        let (behind, range) = &self.windows[j];
+        let (w, theta) = self.window_values[range.clone()].split_at(range.len() / 2);
+        let n = self.ndof;
+        ((self.node_dofs[j] + shift + n - behind) % n, w, theta)
     }
 
     /// The rail deflection at `p` of `A^-1 rhs` (`rhs` over every track DOF), from the windows
@@ -184,13 +173,8 @@ impl PeriodicCompliance {
         if s == [0.0, 0.0] {
             return 0.0;
         }
-        let j = node % self.period;
-        let shift = node / self.period * self.period_dofs;
-        let (behind, range) = &self.windows[j];
-        let (w, theta) = self.window_values[range.clone()].split_at(range.len() / 2);
-        let n = self.ndof;
-        let start = (self.node_dofs[j] + shift + n - behind) % n;
-        let first = w.len().min(n - start);
+        let (start, w, theta) = self.window_of(node);
+        let first = w.len().min(self.ndof - start);
         let ((w0, w1), (t0, t1)) = (w.split_at(first), theta.split_at(first));
         pair_dot(self.isa, s, w0, t0, &rhs[start..]) + pair_dot(self.isa, s, w1, t1, rhs)
     }

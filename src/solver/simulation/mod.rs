@@ -22,7 +22,7 @@ use crate::limits::{
 };
 use crate::linalg::dense;
 use crate::linalg::envelope::EnvelopeCholesky;
-use crate::linalg::lanes::Isa;
+use crate::linalg::lanes::{dispatch, Isa};
 use crate::linalg::ring_product::RingVectors;
 use crate::model::Model;
 use crate::output::{CarbodyOutput, StepOutput, WheelOutput};
@@ -109,54 +109,41 @@ impl Motion {
 
     /// Writes `x'_m` and `x'_c` per DOF (the stiffness term is carried by the last right-hand side).
     fn history_without_k(&self, h: &Hht, x: &mut RingVectors, isa: Isa) {
-        #[cfg(target_arch = "x86_64")]
-        #[target_feature(enable = "avx2,fma")]
-        fn with_avx2(m: &Motion, h: &Hht, x: &mut RingVectors) {
-            m.history_without_k_any(h, x)
-        }
-        match isa {
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Isa::Avx2Fma` is only made by `Isa::detect` on a CPU with AVX2 and FMA.
-            Isa::Avx2Fma => unsafe { with_avx2(self, h, x) },
-            _ => self.history_without_k_any(h, x),
-        }
-    }
-
-    /// [`Self::history_without_k`] for the instruction set it is inlined into (elementwise: the
-    /// same bits on each).
-    #[inline(always)]
-    fn history_without_k_any(&self, h: &Hht, x: &mut RingVectors) {
-        let (xm, xc) = x.interiors_mut();
-        let (u, v, a) = (&self.u[..xm.len()], &self.v[..xm.len()], &self.a[..xm.len()]);
-        for j in 0..xm.len() {
-            [xm[j], xc[j]] = h.history_without_k(u[j], v[j], a[j]);
-        }
+        history_without_k_with(isa, self, h, x)
     }
 
     /// Advances to the new displacement `u1`.
     fn advance(&mut self, h: &Hht, u1: &[f64], isa: Isa) {
-        #[cfg(target_arch = "x86_64")]
-        #[target_feature(enable = "avx2,fma")]
-        fn with_avx2(m: &mut Motion, h: &Hht, u1: &[f64]) {
-            m.advance_any(h, u1)
-        }
-        match isa {
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: `Isa::Avx2Fma` is only made by `Isa::detect` on a CPU with AVX2 and FMA.
-            Isa::Avx2Fma => unsafe { with_avx2(self, h, u1) },
-            _ => self.advance_any(h, u1),
-        }
+        advance_with(isa, self, h, u1)
     }
+}
 
-    /// [`Self::advance`] for the instruction set it is inlined into (elementwise: the same bits).
-    #[inline(always)]
-    fn advance_any(&mut self, h: &Hht, u1: &[f64]) {
-        let n = u1.len();
-        let (u, v, a) = (&mut self.u[..n], &mut self.v[..n], &mut self.a[..n]);
-        for j in 0..n {
-            let (v1, a1) = h.update(u1[j], u[j], v[j], a[j]);
-            (u[j], v[j], a[j]) = (u1[j], v1, a1);
-        }
+dispatch! {
+    /// [`Motion::history_without_k`] with the instruction set `isa` (elementwise: the same bits).
+    fn history_without_k_with => history_without_k_kernel(m: &Motion, h: &Hht, x: &mut RingVectors) -> ()
+}
+
+#[inline(always)]
+fn history_without_k_kernel(m: &Motion, h: &Hht, x: &mut RingVectors) {
+    let (xm, xc) = x.interiors_mut();
+    let (u, v, a) = (&m.u[..xm.len()], &m.v[..xm.len()], &m.a[..xm.len()]);
+    for j in 0..xm.len() {
+        [xm[j], xc[j]] = h.history_without_k(u[j], v[j], a[j]);
+    }
+}
+
+dispatch! {
+    /// [`Motion::advance`] with the instruction set `isa` (elementwise: the same bits).
+    fn advance_with => advance_kernel(m: &mut Motion, h: &Hht, u1: &[f64]) -> ()
+}
+
+#[inline(always)]
+fn advance_kernel(m: &mut Motion, h: &Hht, u1: &[f64]) {
+    let n = u1.len();
+    let (u, v, a) = (&mut m.u[..n], &mut m.v[..n], &mut m.a[..n]);
+    for j in 0..n {
+        let (v1, a1) = h.update(u1[j], u[j], v[j], a[j]);
+        (u[j], v[j], a[j]) = (u1[j], v1, a1);
     }
 }
 
