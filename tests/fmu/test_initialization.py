@@ -58,7 +58,10 @@ def test_every_initial_unknown_is_listed_and_readable(unzipdir, md):
 def test_values_follow_the_parameters_and_inputs_set_so_far(unzipdir, md):
     """Read, change, read again: the same values as an instance that was only ever given the
     changed values, before and after exiting Initialization Mode."""
-    names = ["wheel[1].contact_force", "wheel[8].contact_force", "wheel[8].rail_deflection", "wheel[3].displacement"]
+    # the wheels' displacements follow the irregularity under them; their static contact forces do
+    # not (each bogie on its two primary springs, each car body on its two bogies: the loads are
+    # set by statics alone), nor the rail under them, but for rounding
+    names = ["wheel[1].displacement", "wheel[3].displacement", "wheel[8].displacement", "wheel[8].rail_deflection"]
     changes = [{"wheel[3].irregularity": 0.001}, {"irregularity.amplitude": 0.002}, {"irregularity.leading": -5e-4}]
     s = in_initialization(unzipdir, md)
     fresh = in_initialization(unzipdir, md)
@@ -68,7 +71,7 @@ def test_values_follow_the_parameters_and_inputs_set_so_far(unzipdir, md):
             s.set(change)
             fresh.set(change)
         changed = s.get(names)
-        assert np.all(changed != first), "the inputs and the amplitude move the static state"
+        assert np.all(np.abs(np.subtract(changed[:3], first[:3])) > 1e-4), "the inputs and the amplitude move the wheels"
         assert np.array_equal(changed, fresh.get(names))
         s.fmu.setInteger(s.vr(["track"]), [1])  # ballasted: a parameter rebuilds the model
         fresh.fmu.setInteger(fresh.vr(["track"]), [1])
