@@ -210,9 +210,9 @@ pub struct EnvelopeCholesky {
     envelope: Vec<f64>,
     /// The diagonal of `A` (likewise).
     diag: Vec<f64>,
-    /// `L[i, j] / L[i, i]`, `w` per band row, then columns `0..i` of each full row. One array
-    /// serves both substitutions (the back substitution solves for `L[j, j] x_j`), so each solve
-    /// reads the factor twice from cache, not two factors.
+    /// `L[i, j] / L[i, i]`, `w` per band row, then columns `0..i` of each full row: the forward
+    /// substitution's rows, and the full rows of both (the back substitution solves for
+    /// `L[j, j] x_j`).
     band: Vec<f64>,
     /// The band by columns for the back substitution: row `j` holds `L[j + w - t, j] / L[j + w - t, j + w - t]`
     /// for `t` in `0..w` (zero past the band rows), the farthest first.

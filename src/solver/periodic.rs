@@ -40,7 +40,6 @@ pub const COLUMN_CUTOFF: f64 = 1e-18;
 /// The columns of the inverse for the rail DOFs of one period, over every DOF, on their windows.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PeriodicCompliance {
-    nodes: usize,
     period: usize,
     /// Track DOFs.
     ndof: usize,
@@ -63,7 +62,6 @@ impl PeriodicCompliance {
         let ndof = factor.n();
         let period = if shifts_dofs_cyclically(rail_dofs, period, ndof) { period } else { nodes };
         let mut compliance = Self {
-            nodes,
             period,
             ndof,
             period_dofs: ndof * period / nodes,
