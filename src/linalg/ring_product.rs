@@ -8,6 +8,9 @@
 //! blocks whose sums stay in registers over all the diagonals (`BLOCK` rows; the diagonals of the
 //! mass matrix first, then those of the damping matrix, each in increasing offset, from
 //! `beta p_i`): one order of operations on every instruction set ([`super::lanes`]), the same bits.
+//! A track that repeats (its sleepers, its piles) repeats its diagonals: each is stored over one
+//! period of rows only, found from the values, which keeps the product's operands in the first
+//! level of cache instead of streaming `n` values per diagonal from memory every step.
 //!
 //! ```
 //! use darts::linalg::ring_product::{RingDiagonals, RingVectors};
@@ -44,8 +47,14 @@ pub struct RingDiagonals {
     reach: usize,
     /// `(matrix, offset)`: 0 mass, 1 damping; `y_i += values[k][i] x_matrix[i + offset]`.
     diagonals: Vec<(usize, isize)>,
-    /// `n` values per diagonal, in the order of `diagonals`.
+    /// The smallest number of rows dividing `n` that every diagonal repeats after (the track's
+    /// repeating unit of sleepers, or `n`).
+    period: usize,
+    /// Per diagonal, in the order of `diagonals`, `stride = period + BLOCK` values: row `i`'s is
+    /// at `i % period`, and a block of rows from any row reads consecutive values. Stored once
+    /// per period, the diagonals stay in the first level of cache.
     values: Vec<f64>,
+    stride: usize,
     isa: Isa,
 }
 
@@ -74,7 +83,18 @@ impl RingDiagonals {
             values[k * n + r] += value;
         }
         let reach = diagonals.iter().map(|d| d.1.unsigned_abs()).max().unwrap_or(0);
-        Some(Self { n, reach, diagonals, values, isa: Isa::detect() })
+        let period = smallest_period(&values, n);
+        let stride = period + BLOCK;
+        let mut one_period = vec![0.0; diagonals.len() * stride];
+        for (k, row) in one_period.chunks_exact_mut(stride).enumerate() {
+            row.iter_mut().enumerate().for_each(|(j, v)| *v = values[k * n + j % period]);
+        }
+        Some(Self { n, reach, diagonals, period, values: one_period, stride, isa: Isa::detect() })
+    }
+
+    /// The rows after which every diagonal repeats (the track's repeating unit, or `n`).
+    pub fn period(&self) -> usize {
+        self.period
     }
 
     /// The farthest offset: the padding a [`RingVectors`] needs.
@@ -128,7 +148,8 @@ impl RingDiagonals {
         for i in full..n {
             let mut acc = beta * p[i];
             for (k, &(matrix, offset)) in self.diagonals.iter().enumerate() {
-                acc = self.values[k * n + i].mul_add(x.padded(matrix)[(x.reach + i).wrapping_add_signed(offset)], acc);
+                acc = self.values[k * self.stride + i % self.period]
+                    .mul_add(x.padded(matrix)[(x.reach + i).wrapping_add_signed(offset)], acc);
             }
             y[i] = acc;
         }
@@ -136,9 +157,10 @@ impl RingDiagonals {
 
     /// The values of diagonal `k` and the `x` it multiplies for the rows `i0..i0 + BLOCK`.
     #[inline(always)]
-    fn operands<'a>(&'a self, x: &'a RingVectors, k: usize, i0: usize) -> (&'a [f64], &'a [f64]) {
+    /// (`j0 = i0 % period`.)
+    fn operands<'a>(&'a self, x: &'a RingVectors, k: usize, i0: usize, j0: usize) -> (&'a [f64], &'a [f64]) {
         let (matrix, offset) = self.diagonals[k];
-        let values = &self.values[k * self.n + i0..][..BLOCK];
+        let values = &self.values[k * self.stride + j0..][..BLOCK];
         let xs = &x.padded(matrix)[(x.reach + i0).wrapping_add_signed(offset)..][..BLOCK];
         (values, xs)
     }
@@ -147,8 +169,9 @@ impl RingDiagonals {
     #[inline(always)]
     fn block(&self, x: &RingVectors, i0: usize, start: [f64; BLOCK]) -> [f64; BLOCK] {
         let mut acc = start;
+        let j0 = i0 % self.period;
         for k in 0..self.diagonals.len() {
-            let (values, xs) = self.operands(x, k, i0);
+            let (values, xs) = self.operands(x, k, i0, j0);
             for t in 0..BLOCK {
                 acc[t] = values[t].mul_add(xs[t], acc[t]);
             }
@@ -169,8 +192,9 @@ impl RingDiagonals {
             unsafe { _mm256_loadu_pd(p.add(4 * r)) }
         };
         let mut acc: [__m256d; REGISTERS] = std::array::from_fn(|r| load(start.as_ptr(), r));
+        let j0 = i0 % self.period;
         for k in 0..self.diagonals.len() {
-            let (values, xs) = self.operands(x, k, i0);
+            let (values, xs) = self.operands(x, k, i0, j0);
             for (r, a) in acc.iter_mut().enumerate() {
                 *a = _mm256_fmadd_pd(load(values.as_ptr(), r), load(xs.as_ptr(), r), *a);
             }
@@ -181,6 +205,14 @@ impl RingDiagonals {
             unsafe { _mm256_storeu_pd(out.as_mut_ptr().add(4 * r), *a) };
         }
     }
+}
+
+/// The smallest divisor `p` of `n` with `values[k n + i] = values[k n + i - p]` (the same bits) on
+/// every diagonal `k` of the `n` values each.
+fn smallest_period(values: &[f64], n: usize) -> usize {
+    let repeats =
+        |p: usize| values.chunks_exact(n).all(|d| d[p..].iter().zip(d).all(|(a, b)| a.to_bits() == b.to_bits()));
+    (1..n).find(|&p| n % p == 0 && repeats(p)).unwrap_or(n)
 }
 
 /// `c - r` taken round a ring of `n`: in `(-n/2, n/2]`.
@@ -296,5 +328,45 @@ mod tests {
         assert!(results[0].iter().zip(&results[1]).all(|(a, b)| a.to_bits() == b.to_bits()));
         let far = entries.iter().copied().chain([(0, 18, [1.0, 0.0]), (18, 0, [1.0, 0.0])]);
         assert!(RingDiagonals::new(n, far).is_none(), "an entry 18 apart on a ring of 37");
+    }
+
+    /// A ring of 8 units of 3 DOFs (a repeating track) is stored by one period; the product over
+    /// rows in blocks and one by one still equals the entries summed. One entry changed in one
+    /// unit breaks the period: the ring is stored whole.
+    #[test]
+    fn a_repeating_ring_is_stored_by_one_period() {
+        let (unit, units) = (3, 8);
+        let n = unit * units;
+        let mut entries = Vec::new();
+        for i in 0..n {
+            for d in 0..=4usize {
+                let j = (i + d) % n;
+                let v = [2.0 + (i % unit) as f64 + d as f64, if d == 1 { -0.5 * (i % unit + 1) as f64 } else { 0.0 }];
+                entries.push((i, j, v));
+                if d > 0 {
+                    entries.push((j, i, v));
+                }
+            }
+        }
+        let xm: Vec<f64> = (0..n).map(|i| (i as f64 * 0.29).sin()).collect();
+        let xc: Vec<f64> = (0..n).map(|i| (i as f64 * 0.13).cos()).collect();
+        let product_of = |entries: &[(usize, usize, [f64; 2])]| {
+            let product = RingDiagonals::new(n, entries.iter().copied()).unwrap();
+            let mut x = RingVectors::new(n, product.reach());
+            let (m, c) = x.interiors_mut();
+            m.copy_from_slice(&xm);
+            c.copy_from_slice(&xc);
+            let mut y = vec![0.0; n];
+            product.mul(&mut x, 0.0, &vec![0.0; n], &mut y);
+            let mut expect = vec![0.0; n];
+            for &(r, c, v) in entries {
+                expect[r] += v[0] * xm[c] + v[1] * xc[c];
+            }
+            assert!(y.iter().zip(&expect).all(|(a, b)| (a - b).abs() < 1e-12 * (1.0 + b.abs())), "{y:?} {expect:?}");
+            product.period()
+        };
+        assert_eq!(product_of(&entries), unit);
+        entries[7].2[0] += 1.0;
+        assert_eq!(product_of(&entries), n);
     }
 }

@@ -117,23 +117,28 @@ impl PeriodicCompliance {
 
     /// Deflection at point `a` under a unit force at point `b`: `N_a A^-1 N_b^T`, from the windows
     /// of the columns at b's DOFs (an entry outside a window is below the cutoff: zero).
-    #[inline]
     pub fn between(&self, a: &RailPoint, b: &RailPoint) -> f64 {
+        self.between_located(&self.locate(a), &self.locate(b))
+    }
+
+    /// [`Self::between`] of two points located on their windows.
+    #[inline]
+    pub fn between_located(&self, a: &LocatedPoint, b: &LocatedPoint) -> f64 {
         let n = self.ndof;
         let mut s = 0.0;
-        for (b_node, b_shape) in [(b.node, [b.shape[0], b.shape[1]]), (b.next, [b.shape[2], b.shape[3]])] {
-            if b_shape == [0.0, 0.0] {
+        for node in &b.nodes {
+            if node.shape == [0.0, 0.0] {
                 continue;
             }
-            let (start, w, theta) = self.window_of(b_node);
+            let (w, theta) = self.columns(node);
             // a's DOF on the window (a conditional subtraction, no division)
             let at = |column: &[f64], d: usize| {
-                let k = d + n - start;
+                let k = d + n - node.start;
                 let k = if k >= n { k - n } else { k };
                 column.get(k).copied().unwrap_or(0.0)
             };
             let [d0, d1, d2, d3] = a.dofs;
-            for (column, &sb) in [w, theta].into_iter().zip(&b_shape) {
+            for (column, &sb) in [w, theta].into_iter().zip(&node.shape) {
                 if sb == 0.0 {
                     continue;
                 }
@@ -147,35 +152,73 @@ impl PeriodicCompliance {
         s
     }
 
-    /// The DOF the window of `node`'s columns starts at, and its `w` and `theta` columns there.
+    /// Where the columns of `p`'s two nodes are kept, found once for every [`Self::between_located`]
+    /// and [`Self::deflection_located`] of the point (the divisions of the ring's arithmetic are here).
     #[inline]
-    fn window_of(&self, node: usize) -> (usize, &[f64], &[f64]) {
-        let j = node % self.period;
-        let shift = node / self.period * self.period_dofs;
-        let (behind, range) = &self.windows[j];
-        let (w, theta) = self.window_values[range.clone()].split_at(range.len() / 2);
-        let n = self.ndof;
-        ((self.node_dofs[j] + shift + n - behind) % n, w, theta)
+    pub fn locate(&self, p: &RailPoint) -> LocatedPoint {
+        let [a, b, c, d] = p.shape;
+        let node = |node: usize, shape: [f64; 2]| {
+            let j = node % self.period;
+            let shift = node / self.period * self.period_dofs;
+            let (behind, range) = &self.windows[j];
+            let n = self.ndof;
+            NodeWindow {
+                start: (self.node_dofs[j] + shift + n - behind) % n,
+                values: range.start,
+                len: range.len() / 2,
+                shape,
+            }
+        };
+        LocatedPoint { nodes: [node(p.node, [a, b]), node(p.next, [c, d])], dofs: p.dofs, shape: p.shape }
+    }
+
+    /// The `w` and `theta` columns of a node on its window.
+    #[inline]
+    fn columns(&self, node: &NodeWindow) -> (&[f64], &[f64]) {
+        self.window_values[node.values..node.values + 2 * node.len].split_at(node.len)
     }
 
     /// The rail deflection at `p` of `A^-1 rhs` (`rhs` over every track DOF), from the windows
     /// of the columns at its DOFs: `sum_k N_k (A^-1 e_k) . rhs`. Allocates nothing.
-    #[inline]
     pub fn deflection(&self, p: &RailPoint, rhs: &[f64]) -> f64 {
-        let [a, b, c, d] = p.shape;
-        self.node_dot(p.node, [a, b], rhs) + self.node_dot(p.next, [c, d], rhs)
+        self.deflection_located(&self.locate(p), rhs)
     }
 
-    /// `(A^-1 (s_w e_w + s_theta e_theta)) . rhs` at the rail DOFs of `node`, on its window.
-    fn node_dot(&self, node: usize, s: [f64; 2], rhs: &[f64]) -> f64 {
-        if s == [0.0, 0.0] {
+    /// [`Self::deflection`] at a point located on its windows.
+    #[inline]
+    pub fn deflection_located(&self, p: &LocatedPoint, rhs: &[f64]) -> f64 {
+        let [first, second] = &p.nodes;
+        self.node_dot(first, rhs) + self.node_dot(second, rhs)
+    }
+
+    /// `(A^-1 (s_w e_w + s_theta e_theta)) . rhs` at the rail DOFs of a node, on its window.
+    fn node_dot(&self, node: &NodeWindow, rhs: &[f64]) -> f64 {
+        if node.shape == [0.0, 0.0] {
             return 0.0;
         }
-        let (start, w, theta) = self.window_of(node);
-        let first = w.len().min(self.ndof - start);
+        let (w, theta) = self.columns(node);
+        let first = w.len().min(self.ndof - node.start);
         let ((w0, w1), (t0, t1)) = (w.split_at(first), theta.split_at(first));
-        pair_dot(self.isa, s, w0, t0, &rhs[start..]) + pair_dot(self.isa, s, w1, t1, rhs)
+        pair_dot(self.isa, node.shape, w0, t0, &rhs[node.start..]) + pair_dot(self.isa, node.shape, w1, t1, rhs)
     }
+}
+
+/// A rail point located on the windows of its nodes' columns ([`PeriodicCompliance::locate`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LocatedPoint {
+    nodes: [NodeWindow; 2],
+    dofs: [usize; 4],
+    shape: [f64; 4],
+}
+
+/// One node of a [`LocatedPoint`]: the DOF its window starts at, where its columns start in
+/// `window_values` and their length, and the point's shape factors `[w, theta]` at the node.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct NodeWindow {
+    start: usize,
+    values: usize,
+    len: usize,
+    shape: [f64; 2],
 }
 
 /// The shift by `period` nodes maps every rail DOF onto the one `period` nodes on, by adding the

@@ -13,7 +13,7 @@ use comfort::RunningComfort;
 
 use super::hht::Hht;
 use super::inputs::LeadingProfile;
-use super::periodic::PeriodicCompliance;
+use super::periodic::{LocatedPoint, PeriodicCompliance};
 use super::statics::{solve_static, StaticState};
 use crate::contact::{ContactLaw, ContactLawKind};
 use crate::error::{check_range, Error, Result};
@@ -165,6 +165,8 @@ struct Work {
     points_new: Vec<RailPoint>,
     irregularity_new: Vec<f64>,
     rail_free: Vec<f64>,
+    /// The rail points under the wheels, located on the compliance's windows.
+    located: Vec<LocatedPoint>,
     delta0: Vec<f64>,
     delta: Vec<f64>,
     trial: Vec<f64>,
@@ -292,6 +294,7 @@ impl Simulation {
             points_new: points.clone(),
             irregularity_new: irregularity.clone(),
             rail_free: vec![0.0; nw],
+            located: vec![LocatedPoint::default(); nw],
             delta0: vec![0.0; n],
             delta: vec![0.0; n],
             trial: vec![0.0; n],
@@ -672,10 +675,13 @@ impl Simulation {
             }
             // the rail under the wheels from the columns of the inverse, not a solve
             let n = self.forces.len();
+            for (located, p) in w.located.iter_mut().zip(&w.points_new) {
+                *located = compliance.locate(p);
+            }
             for i in 0..nw {
-                w.rail_free[i] = compliance.deflection(&w.points_new[i], &w.rhs);
+                w.rail_free[i] = compliance.deflection_located(&w.located[i], &w.rhs);
                 for j in i..nw {
-                    let g = compliance.between(&w.points_new[i], &w.points_new[j]);
+                    let g = compliance.between_located(&w.located[i], &w.located[j]);
                     w.compliance[i * n + j] = g;
                     w.compliance[j * n + i] = g;
                 }
