@@ -40,7 +40,8 @@
 
 use std::sync::Arc;
 
-use super::lanes::Isa;
+use super::band_chains::{BandChains, PARTS};
+use super::lanes::{lane_dot, Isa};
 use super::sparse::{Combination, Pattern};
 use crate::error::{Error, Result};
 
@@ -107,7 +108,8 @@ impl EnvelopeStructure {
 
     /// Length of the work memory a solve needs ([`EnvelopeCholesky::solve_in_place`]).
     pub fn solve_work_len(&self) -> usize {
-        self.w + self.n()
+        // the band's parts side by side take at most its rows (`BandChains::lanes_len`)
+        self.w + self.n() + self.band_rows
     }
 
     /// Entries of the full rows `band_rows..n` (columns `0..i` of row `i`).
@@ -218,6 +220,12 @@ pub struct EnvelopeCholesky {
     /// for `t` in `0..w` (zero past the band rows), the farthest first.
     band_by_columns: Vec<f64>,
     full: Vec<f64>,
+    /// The band's substitutions cut into chains on SIMD lanes (None: a band too short or too
+    /// wide to cut), and the full rows' band columns in the order of its parts side by side.
+    chains: Option<BandChains>,
+    full_by_lanes: Vec<f64>,
+    /// `inv_diag` of the band's parts side by side.
+    inv_diag_by_lanes: Vec<f64>,
     /// `1 / L[k, k]`.
     inv_diag: Vec<f64>,
     /// The instruction set of the solves.
@@ -235,6 +243,9 @@ impl EnvelopeCholesky {
             band: vec![0.0; s.band_rows * s.w],
             band_by_columns: vec![0.0; s.band_rows * s.w],
             full: vec![0.0; s.full_len()],
+            chains: None,
+            full_by_lanes: Vec::new(),
+            inv_diag_by_lanes: Vec::new(),
             inv_diag: vec![0.0; s.n()],
             isa: Isa::detect(),
         };
@@ -326,6 +337,26 @@ impl EnvelopeCholesky {
         for (x, (i, j)) in self.full.iter_mut().zip(full) {
             *x = entry(i, j);
         }
+        match &mut self.chains {
+            Some(chains) => chains.refill(&self.band, &self.band_by_columns),
+            None => self.chains = BandChains::new(&self.band, &self.band_by_columns, w, band_rows),
+        }
+        if let Some(chains) = &self.chains {
+            let lanes = chains.lanes_len();
+            self.inv_diag_by_lanes.resize(lanes, 0.0);
+            for j in chains.head()..chains.head() + lanes {
+                self.inv_diag_by_lanes[chains.lane_of(j)] = self.inv_diag[j];
+            }
+            self.full_by_lanes.resize((n - band_rows) * lanes, 0.0);
+            let mut offset = 0;
+            for (r, i) in (band_rows..n).enumerate() {
+                let row = &self.full[offset..offset + i];
+                offset += i;
+                for (j, &x) in row.iter().enumerate().take(band_rows).skip(chains.head()) {
+                    self.full_by_lanes[r * lanes + chains.lane_of(j)] = x;
+                }
+            }
+        }
     }
 
     /// Runs the solves with `isa` (by default the fastest the CPU has); every instruction set
@@ -398,7 +429,11 @@ impl EnvelopeCholesky {
         let EnvelopeStructure { order, band_rows, .. } = &*self.structure;
         let band_rows = *band_rows;
         let w = if W == 0 { self.structure.w } else { W };
+        if let (Some(chains), true) = (&self.chains, W > 0) {
+            return self.solve_chained::<W>(chains, rhs, work);
+        }
         let n = order.len();
+        let work = &mut work[..w + n];
         let (pad, y) = work.split_at_mut(w);
         pad.iter_mut().for_each(|x| *x = 0.0);
         if self.structure.identity_order {
@@ -459,6 +494,105 @@ impl EnvelopeCholesky {
         } else {
             for ((zk, &d), s) in z[w..].iter().zip(order).zip(&self.inv_diag) {
                 rhs[d] = zk * s;
+            }
+        }
+    }
+}
+
+impl EnvelopeCholesky {
+    /// The substitutions with the band's cut into chains ([`BandChains`]): the head rows and the
+    /// full rows in `work[..W + n]` (row `i` at `W + i`), the band's parts side by side after it.
+    #[inline(always)]
+    fn solve_chained<const W: usize>(&self, chains: &BandChains, rhs: &mut [f64], work: &mut [f64]) {
+        let EnvelopeStructure { order, band_rows, identity_order, .. } = &*self.structure;
+        let (band_rows, n, head) = (*band_rows, order.len(), chains.head());
+        let dof = |k: usize| if *identity_order { k } else { order[k] };
+        let (z, lanes) = work.split_at_mut(W + n);
+        let lanes = &mut lanes[..chains.lanes_len()];
+        let part_rows = lanes.len() / PARTS;
+        z[..W].iter_mut().for_each(|x| *x = 0.0);
+        for i in (0..head).chain(band_rows..n) {
+            z[W + i] = rhs[dof(i)] * self.inv_diag[i];
+        }
+        let inv_diag_by_lanes = &self.inv_diag_by_lanes[..lanes.len()];
+        if *identity_order {
+            let parts = &rhs[head..head + lanes.len()];
+            for (k, (lane, inv)) in lanes.chunks_exact_mut(PARTS).zip(inv_diag_by_lanes.chunks_exact(PARTS)).enumerate()
+            {
+                for p in 0..PARTS {
+                    lane[p] = parts[p * part_rows + k] * inv[p];
+                }
+            }
+        } else {
+            for (k, (lane, inv)) in lanes.chunks_exact_mut(PARTS).zip(inv_diag_by_lanes.chunks_exact(PARTS)).enumerate()
+            {
+                for p in 0..PARTS {
+                    lane[p] = rhs[order[head + p * part_rows + k]] * inv[p];
+                }
+            }
+        }
+        // L z = b: the head rows, the band's parts, then the full rows
+        for (i, row) in self.band.chunks_exact(W).take(head).enumerate() {
+            let mut acc = z[W + i];
+            for t in 0..W {
+                acc = (-row[t]).mul_add(z[i + t], acc);
+            }
+            z[W + i] = acc;
+        }
+        chains.forward(self.isa, &z[head..head + W], lanes);
+        let by_lanes = lanes.len();
+        let mut offset = 0;
+        for (r, i) in (band_rows..n).enumerate() {
+            let row = &self.full[offset..offset + i];
+            offset += i;
+            let s = lane_dot(&self.full_by_lanes[r * by_lanes..][..by_lanes], lanes)
+                + lane_dot(&row[..head], &z[W..W + head])
+                + lane_dot(&row[band_rows..], &z[W + band_rows..W + i]);
+            z[W + i] -= s;
+        }
+        // L^T y = z: the full rows from the last up, the band's parts, then the head rows
+        for (r, i) in (band_rows..n).enumerate().rev() {
+            offset -= i;
+            let row = &self.full[offset..offset + i];
+            let yi = z[W + i];
+            let (before, _) = z.split_at_mut(W + i);
+            for (zj, l) in before[W..W + head].iter_mut().zip(&row[..head]) {
+                *zj -= l * yi;
+            }
+            for (zj, l) in lanes.iter_mut().zip(&self.full_by_lanes[r * by_lanes..][..by_lanes]) {
+                *zj -= l * yi;
+            }
+            for (zj, l) in before[W + band_rows..].iter_mut().zip(&row[band_rows..]) {
+                *zj -= l * yi;
+            }
+        }
+        chains.backward(self.isa, lanes);
+        // the head rows read the first rows of the first part
+        for k in 0..W {
+            z[W + head + k] = lanes[k * PARTS];
+        }
+        for (j, row) in self.band_by_columns.chunks_exact(W).take(head).enumerate().rev() {
+            let mut acc = z[W + j];
+            for t in 0..W {
+                acc = (-row[t]).mul_add(z[2 * W + j - t], acc);
+            }
+            z[W + j] = acc;
+        }
+        for i in (0..head).chain(band_rows..n) {
+            rhs[dof(i)] = z[W + i] * self.inv_diag[i];
+        }
+        if *identity_order {
+            let parts = &mut rhs[head..head + lanes.len()];
+            for (k, (lane, inv)) in lanes.chunks_exact(PARTS).zip(inv_diag_by_lanes.chunks_exact(PARTS)).enumerate() {
+                for p in 0..PARTS {
+                    parts[p * part_rows + k] = lane[p] * inv[p];
+                }
+            }
+        } else {
+            for (k, (lane, inv)) in lanes.chunks_exact(PARTS).zip(inv_diag_by_lanes.chunks_exact(PARTS)).enumerate() {
+                for p in 0..PARTS {
+                    rhs[order[head + p * part_rows + k]] = lane[p] * inv[p];
+                }
             }
         }
     }

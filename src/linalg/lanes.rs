@@ -73,6 +73,37 @@ pub(crate) use dispatch;
 /// Lanes of the sums: two AVX2 registers.
 const LANES: usize = 8;
 
+/// `a . b` over the common length, in 16 partial sums of fused multiply-adds (four AVX2
+/// registers where the caller is compiled for them: enough to hide the latency) combined in a
+/// fixed tree, then the remainder in order. Inlined into its caller, whose instruction set it
+/// takes; the same bits on every one.
+#[inline(always)]
+pub fn lane_dot(a: &[f64], b: &[f64]) -> f64 {
+    const SUMS: usize = 16;
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0f64; SUMS];
+    let (ca, cb) = (a.chunks_exact(SUMS), b.chunks_exact(SUMS));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for t in 0..SUMS {
+            acc[t] = x[t].mul_add(y[t], acc[t]);
+        }
+    }
+    let mut width = SUMS;
+    while width > 1 {
+        width /= 2;
+        for t in 0..width {
+            acc[t] += acc[t + width];
+        }
+    }
+    let mut s = acc[0];
+    for (x, y) in ra.iter().zip(rb) {
+        s = x.mul_add(*y, s);
+    }
+    s
+}
+
 /// `sum_k (s[0] a_k + s[1] b_k) r_k` over the common length of `a`, `b` and `r`.
 pub fn pair_dot(isa: Isa, s: [f64; 2], a: &[f64], b: &[f64], r: &[f64]) -> f64 {
     let n = a.len().min(b.len()).min(r.len());

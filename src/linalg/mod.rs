@@ -39,12 +39,15 @@
 //!   products, and faer's general sparse Cholesky factorization (the tests' reference);
 //! - [`envelope`]: the envelope (skyline) Cholesky factorization the time step solves with, as
 //!   a structure (symbolic, once per pattern) and factors on it (numeric, once per matrix);
+//! - [`band_chains`]: the factor's band substitutions cut into four chains on SIMD lanes, each
+//!   part corrected by its response to the window before it;
 //! - [`dense`]: small dense solves on preallocated memory;
 //! - [`ring_product`]: the time step's product with the mass and damping matrices, by the
 //!   cyclic diagonals of the ring;
 //! - [`lanes`]: kernels on SIMD lanes, the instruction set chosen at run time, the same bits on
 //!   every machine.
 
+pub mod band_chains;
 pub mod dense;
 pub mod envelope;
 pub mod lanes;
