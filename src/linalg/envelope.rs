@@ -212,13 +212,13 @@ pub struct EnvelopeCholesky {
     envelope: Vec<f64>,
     /// The diagonal of `A` (likewise).
     diag: Vec<f64>,
-    /// `L[i, j] / L[i, i]`, `w` per band row, then columns `0..i` of each full row: the forward
-    /// substitution's rows, and the full rows of both (the back substitution solves for
-    /// `L[j, j] x_j`).
+    /// `L[i, j] / L[i, i]`, `w` per band row (columns `i - w .. i`, zero-padded): the forward
+    /// substitution's rows (the back substitution solves for `L[j, j] x_j`).
     band: Vec<f64>,
     /// The band by columns for the back substitution: row `j` holds `L[j + w - t, j] / L[j + w - t, j + w - t]`
     /// for `t` in `0..w` (zero past the band rows), the farthest first.
     band_by_columns: Vec<f64>,
+    /// `L[i, j] / L[i, i]` over columns `0..i` of each full row `i` (both substitutions).
     full: Vec<f64>,
     /// The band's substitutions cut into chains on SIMD lanes (None: a band too short or too
     /// wide to cut), and the full rows' band columns in the order of its parts side by side.
@@ -514,22 +514,15 @@ impl EnvelopeCholesky {
         for i in (0..head).chain(band_rows..n) {
             z[W + i] = rhs[dof(i)] * self.inv_diag[i];
         }
+        // the band's row `head + p part_rows + k` is lane `p` of step `k` (the order's branch
+        // out of the loops: each map compiled on its own)
         let inv_diag_by_lanes = &self.inv_diag_by_lanes[..lanes.len()];
+        let in_order = |k: usize, p: usize| head + p * part_rows + k;
+        let reordered = |k: usize, p: usize| order[head + p * part_rows + k];
         if *identity_order {
-            let parts = &rhs[head..head + lanes.len()];
-            for (k, (lane, inv)) in lanes.chunks_exact_mut(PARTS).zip(inv_diag_by_lanes.chunks_exact(PARTS)).enumerate()
-            {
-                for p in 0..PARTS {
-                    lane[p] = parts[p * part_rows + k] * inv[p];
-                }
-            }
+            scale_into_parts(rhs, inv_diag_by_lanes, lanes, in_order);
         } else {
-            for (k, (lane, inv)) in lanes.chunks_exact_mut(PARTS).zip(inv_diag_by_lanes.chunks_exact(PARTS)).enumerate()
-            {
-                for p in 0..PARTS {
-                    lane[p] = rhs[order[head + p * part_rows + k]] * inv[p];
-                }
-            }
+            scale_into_parts(rhs, inv_diag_by_lanes, lanes, reordered);
         }
         // L z = b: the head rows, the band's parts, then the full rows
         for (i, row) in self.band.chunks_exact(W).take(head).enumerate() {
@@ -582,18 +575,29 @@ impl EnvelopeCholesky {
             rhs[dof(i)] = z[W + i] * self.inv_diag[i];
         }
         if *identity_order {
-            let parts = &mut rhs[head..head + lanes.len()];
-            for (k, (lane, inv)) in lanes.chunks_exact(PARTS).zip(inv_diag_by_lanes.chunks_exact(PARTS)).enumerate() {
-                for p in 0..PARTS {
-                    parts[p * part_rows + k] = lane[p] * inv[p];
-                }
-            }
+            scale_out_of_parts(lanes, inv_diag_by_lanes, rhs, in_order);
         } else {
-            for (k, (lane, inv)) in lanes.chunks_exact(PARTS).zip(inv_diag_by_lanes.chunks_exact(PARTS)).enumerate() {
-                for p in 0..PARTS {
-                    rhs[order[head + p * part_rows + k]] = lane[p] * inv[p];
-                }
-            }
+            scale_out_of_parts(lanes, inv_diag_by_lanes, rhs, reordered);
+        }
+    }
+}
+
+/// `lanes[k][p] = rhs[dof(k, p)] inv[k][p]`: the band's parts side by side, scaled by the pivots.
+#[inline(always)]
+fn scale_into_parts(rhs: &[f64], inv: &[f64], lanes: &mut [f64], dof: impl Fn(usize, usize) -> usize) {
+    for (k, (lane, inv)) in lanes.chunks_exact_mut(PARTS).zip(inv.chunks_exact(PARTS)).enumerate() {
+        for p in 0..PARTS {
+            lane[p] = rhs[dof(k, p)] * inv[p];
+        }
+    }
+}
+
+/// `rhs[dof(k, p)] = lanes[k][p] inv[k][p]`: back from the parts side by side.
+#[inline(always)]
+fn scale_out_of_parts(lanes: &[f64], inv: &[f64], rhs: &mut [f64], dof: impl Fn(usize, usize) -> usize) {
+    for (k, (lane, inv)) in lanes.chunks_exact(PARTS).zip(inv.chunks_exact(PARTS)).enumerate() {
+        for p in 0..PARTS {
+            rhs[dof(k, p)] = lane[p] * inv[p];
         }
     }
 }
@@ -708,27 +712,35 @@ pub(crate) mod tests {
 
     #[test]
     fn solves_agree_with_faer_in_any_order() {
-        let (a, ring_order) = ring(31);
-        let n = a.n();
-        let natural: Vec<usize> = (0..n).collect();
-        let w = [4.0, 2.0, 1.0];
-        let mut reference = SparseCholesky::new(&a.combination(w).to_faer()).unwrap();
-        let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 23) as f64 - 11.0).collect();
-        let mut x_ref = b.clone();
-        reference.solve_in_place(&mut x_ref);
-        for order in [&ring_order, &natural] {
-            let f = factor(&a, w, order).unwrap();
-            let x = solve(&f, &b);
-            for (p, q) in x.iter().zip(&x_ref) {
-                assert!((p - q).abs() < 1e-12 * q.abs().max(1.0), "{p} vs {q}");
-            }
-            // and A x = b
-            let mut ax = vec![0.0; n];
-            a.combination(w).mul(&x, &mut ax);
-            for (p, q) in ax.iter().zip(&b) {
-                assert!((p - q).abs() < 1e-10, "{p} vs {q}");
+        // 31 nodes: the band substituted whole; 211: cut into chains (`BandChains`)
+        for nodes in [31, 211] {
+            let (a, ring_order) = ring(nodes);
+            let n = a.n();
+            let natural: Vec<usize> = (0..n).collect();
+            let w = [4.0, 2.0, 1.0];
+            let mut reference = SparseCholesky::new(&a.combination(w).to_faer()).unwrap();
+            let b: Vec<f64> = (0..n).map(|i| ((i * 7919) % 23) as f64 - 11.0).collect();
+            let mut x_ref = b.clone();
+            reference.solve_in_place(&mut x_ref);
+            for order in [&ring_order, &natural] {
+                let f = factor(&a, w, order).unwrap();
+                let x = solve(&f, &b);
+                for (p, q) in x.iter().zip(&x_ref) {
+                    assert!((p - q).abs() < 1e-12 * q.abs().max(1.0), "{nodes} nodes: {p} vs {q}");
+                }
+                // and A x = b
+                let mut ax = vec![0.0; n];
+                a.combination(w).mul(&x, &mut ax);
+                for (p, q) in ax.iter().zip(&b) {
+                    assert!((p - q).abs() < 1e-10, "{nodes} nodes: {p} vs {q}");
+                }
+                if std::ptr::eq(order, &ring_order) {
+                    assert_eq!(f.chains.is_some(), nodes == 211, "{nodes} nodes in ring order");
+                }
             }
         }
+        let (a, ring_order) = ring(31);
+        let (n, w) = (a.n(), [4.0, 2.0, 1.0]);
         // ring order: a band plus the full rows of the last node (3 DOFs at most)
         let f = factor(&a, w, &ring_order).unwrap();
         assert!(f.structure().envelope_len() < 8 * n + 3 * n, "{}", f.structure().envelope_len());

@@ -155,9 +155,9 @@ impl RingDiagonals {
         }
     }
 
-    /// The values of diagonal `k` and the `x` it multiplies for the rows `i0..i0 + BLOCK`.
+    /// The values of diagonal `k` and the `x` it multiplies for the rows `i0..i0 + BLOCK`
+    /// (`j0 = i0 % period`).
     #[inline(always)]
-    /// (`j0 = i0 % period`.)
     fn operands<'a>(&'a self, x: &'a RingVectors, k: usize, i0: usize, j0: usize) -> (&'a [f64], &'a [f64]) {
         let (matrix, offset) = self.diagonals[k];
         let values = &self.values[k * self.stride + j0..][..BLOCK];
