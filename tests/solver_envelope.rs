@@ -123,6 +123,9 @@ fn every_instruction_set_gives_the_same_bits() {
         factor.set_isa(Isa::Portable);
         factor.solve_in_place(&mut x_portable, &mut work);
         assert!(x_fast.iter().zip(&x_portable).all(|(p, q)| p.to_bits() == q.to_bits()), "{n} DOFs: the solve");
+        let mut x_into = vec![f64::NAN; n];
+        factor.solve_into(&b, &mut x_into, &mut work);
+        assert!(x_into.iter().zip(&x_portable).all(|(p, q)| p.to_bits() == q.to_bits()), "{n} DOFs: solve_into");
         let mut x = t.matrices.product_vectors();
         x.interiors_mut().0.copy_from_slice(&b);
         x.interiors_mut().1.iter_mut().zip(&b).for_each(|(c, v)| *c = 0.5 - v);
@@ -141,4 +144,32 @@ fn transition_track() -> TrackModel {
         .expect("the transition example is committed");
     let s = darts::Scenario::from_toml_str(&text, concat!(env!("CARGO_MANIFEST_DIR"), "/examples/scenarios")).unwrap();
     TrackModel::assemble(&s.track.description().unwrap().unwrap()).unwrap()
+}
+
+/// The step's product repeats by the track's repeating unit: one sleeper bay on the ballasted
+/// track (a sleeper placed a rounding off its node would couple to the node's rotation and break
+/// it), one rail node on the rigid slab, one pile spacing on the piles; the transition does not
+/// repeat.
+#[test]
+fn the_product_repeats_by_the_tracks_unit() {
+    use darts::track::Layer;
+    for kind in TrackKind::PAPER {
+        let t = track(kind);
+        let d = &t.description;
+        let sleepers = d.layers.iter().find_map(|l| match l {
+            Layer::Masses { spacing_m, .. } => Some(*spacing_m),
+            _ => None,
+        });
+        let unit_m = match (kind, sleepers) {
+            (TrackKind::Ballasted, Some(spacing)) => spacing,
+            (TrackKind::ErsRigid, None) => d.element_length_m(),
+            (TrackKind::ErsPiles3m, None) => 3.0,
+            (TrackKind::ErsPiles6m, None) => 6.0,
+            other => panic!("{other:?}: not a paper track"),
+        };
+        let units = (d.ring_length_m / unit_m).round() as usize;
+        assert_eq!(t.matrices.product_period(), Some(t.ndof / units), "{kind:?}: {} DOFs, {units} units", t.ndof);
+    }
+    let t = transition_track();
+    assert_eq!(t.matrices.product_period(), Some(t.ndof), "the transition does not repeat");
 }

@@ -1,4 +1,5 @@
-//! Small dense solves on preallocated memory (the contact Newton iteration runs every step).
+//! Small dense solves on preallocated memory (the contact Newton iteration runs every step): a
+//! general one with partial pivoting, and the Newton system's own symmetric form.
 //!
 //! ```
 //! // row-major [[0, 2], [1, 1]] x = [4, 3] (the first pivot is zero: rows swap)
@@ -61,6 +62,217 @@ fn solve_kernel(a: &mut [f64], n: usize, b: &mut [f64]) -> bool {
     true
 }
 
+/// The nonzero entries of a small dense matrix, by columns: a product that skips the zeros of a
+/// vehicle's mass, damping and stiffness matrices (a few per row of 35).
+#[derive(Clone, Debug, Default)]
+pub struct SparseByColumns {
+    nrows: usize,
+    ncols: usize,
+    /// `(row, column, value)`, column by column, rows increasing.
+    entries: Vec<(usize, usize, f64)>,
+}
+
+impl SparseByColumns {
+    /// From `nrows x ncols` values stored by columns (nalgebra's order).
+    pub fn from_column_major(nrows: usize, ncols: usize, values: &[f64]) -> Self {
+        assert_eq!(values.len(), nrows * ncols, "not a {nrows} x {ncols} matrix");
+        let entries = (0..ncols)
+            .flat_map(|c| (0..nrows).map(move |r| (r, c, values[c * nrows + r])))
+            .filter(|e| e.2 != 0.0)
+            .collect();
+        Self { nrows, ncols, entries }
+    }
+
+    /// `y += A x`, each `y_i` summed over the columns in order: the bits of a dense product that
+    /// adds column after column (nalgebra's `gemv(1, A, x, 1)`) but for the sign of a zero sum.
+    pub fn mul_add_into(&self, x: &[f64], y: &mut [f64]) {
+        assert!(x.len() == self.ncols && y.len() == self.nrows, "the vectors are not of this matrix");
+        for &(r, c, v) in &self.entries {
+            y[r] += v * x[c];
+        }
+    }
+}
+
+/// [`solve_identity_plus_scaled_with`] on this machine's instruction set.
+pub fn solve_identity_plus_scaled(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64], work: &mut [f64]) -> bool {
+    solve_identity_plus_scaled_with(Isa::detect(), w, n, c, s, b, work)
+}
+
+/// Work memory of [`solve_identity_plus_scaled`] for `n` unknowns.
+pub const fn identity_plus_scaled_work_len(n: usize) -> usize {
+    n * n + 3 * n
+}
+
+dispatch! {
+    /// Solves `(I + c W S) x = b` in place (`b` becomes `x`), with `W` symmetric positive
+    /// semi-definite (`n x n` row-major; its lower triangle read) and `S = diag(s)`, `s >= 0`:
+    /// the contact iteration's Newton system (docs/model.md#contact-iteration). With
+    /// `z = S^1/2 x` it is the symmetric `(I + c S^1/2 W S^1/2) z = S^1/2 b`, positive definite
+    /// with every pivot at least 1 in exact arithmetic, factored as `L D L^T` without pivoting;
+    /// then `x = b - c W S^1/2 z`. Half the work of [`solve_in_place`], one division a column.
+    /// `work` holds [`identity_plus_scaled_work_len`] values. Returns `false`, with `b`
+    /// unchanged, when a stiffness is negative or not finite or a pivot is not positive (the
+    /// caller then solves the general system).
+    pub fn solve_identity_plus_scaled_with => identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64], work: &mut [f64]) -> bool
+}
+
+#[inline(always)]
+fn identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64], work: &mut [f64]) -> bool {
+    if n <= PADDED_MAX {
+        identity_plus_scaled_padded(w, n, c, s, b)
+    } else {
+        identity_plus_scaled_by_columns(w, n, c, s, b, work)
+    }
+}
+
+/// Values in a padded row of [`identity_plus_scaled_padded`]: four AVX2 registers.
+const PADDED_ROW: usize = 16;
+
+/// Most unknowns [`identity_plus_scaled_padded`] takes: the right-hand side is the last column.
+const PADDED_MAX: usize = PADDED_ROW - 1;
+
+/// `S^1/2` of the stiffnesses `s` (`n` of them) in `root`; false if one is negative or not finite.
+#[inline(always)]
+fn square_roots(s: &[f64], root: &mut [f64]) -> bool {
+    for (r, &si) in root.iter_mut().zip(s) {
+        if !(si >= 0.0 && si.is_finite()) {
+            return false;
+        }
+        *r = si.sqrt();
+    }
+    true
+}
+
+/// `x = b - c W r` for `r = S^1/2 z`: the solution from `z`. `W` being symmetric, `W r` is
+/// summed as its rows (its columns) times `r_j`, one elementwise pass per `j`.
+#[inline(always)]
+fn unscale(w: &[f64], n: usize, c: f64, root: &[f64], z: &[f64], b: &mut [f64]) {
+    let b = &mut b[..n];
+    for (j, w_row) in w.chunks_exact(n).enumerate().take(n) {
+        let r = c * root[j] * z[j];
+        for (bi, &wji) in b.iter_mut().zip(w_row) {
+            *bi -= r * wji;
+        }
+    }
+}
+
+/// [`solve_identity_plus_scaled_with`] for at most [`PADDED_MAX`] unknowns, on the stack: the
+/// symmetric matrix in rows of [`PADDED_ROW`] with `S^1/2 b` in the last column, eliminated
+/// without pivoting by whole rows (a few full-width operations a row, no short loops), then
+/// substituted back by whole-row dot products whose unknowns not yet found are zero. The columns
+/// left of the diagonal keep the elimination's rounding residues; each meets a zero unknown.
+#[inline(always)]
+fn identity_plus_scaled_padded(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool {
+    const LAST: usize = PADDED_ROW - 1;
+    let mut root = [0.0; PADDED_ROW];
+    if !square_roots(&s[..n], &mut root[..n]) {
+        return false;
+    }
+    let mut a = [[0.0; PADDED_ROW]; PADDED_MAX];
+    for (i, (row, w_row)) in a.iter_mut().zip(w.chunks_exact(n)).enumerate().take(n) {
+        let ci = c * root[i];
+        for ((x, &wij), &rj) in row.iter_mut().zip(w_row).zip(&root) {
+            *x = ci * wij * rj;
+        }
+        row[i] += 1.0;
+        row[LAST] = root[i] * b[i];
+    }
+    let mut inverse = [0.0; PADDED_ROW];
+    for k in 0..n {
+        let d = a[k][k];
+        if !(d > 0.0 && d.is_finite()) {
+            return false;
+        }
+        inverse[k] = 1.0 / d;
+        let pivot_row = a[k];
+        for row in &mut a[k + 1..n] {
+            let l = row[k] * inverse[k];
+            for (x, &p) in row.iter_mut().zip(&pivot_row) {
+                *x -= l * p;
+            }
+        }
+    }
+    let mut z = [0.0; PADDED_ROW];
+    for i in (0..n).rev() {
+        z[i] = (a[i][LAST] - row_dot(&a[i], &z)) * inverse[i];
+    }
+    unscale(w, n, c, &root[..n], &z[..n], b);
+    true
+}
+
+/// `a . x` over a padded row, in four partial sums (a register's lanes) combined in a fixed order.
+#[inline(always)]
+fn row_dot(a: &[f64; PADDED_ROW], x: &[f64; PADDED_ROW]) -> f64 {
+    let mut sums = [0.0; 4];
+    for (a4, x4) in a.chunks_exact(4).zip(x.chunks_exact(4)) {
+        for t in 0..4 {
+            sums[t] += a4[t] * x4[t];
+        }
+    }
+    (sums[0] + sums[2]) + (sums[1] + sums[3])
+}
+
+/// [`solve_identity_plus_scaled_with`] for any number of unknowns, in `work`: `L D L^T` by
+/// columns.
+#[inline(always)]
+fn identity_plus_scaled_by_columns(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64], work: &mut [f64]) -> bool {
+    let (a, rest) = work[..identity_plus_scaled_work_len(n)].split_at_mut(n * n);
+    let (root, rest) = rest.split_at_mut(n);
+    let (z, column) = rest.split_at_mut(n);
+    if !square_roots(&s[..n], root) {
+        return false;
+    }
+    // the lower triangle of I + c S^1/2 W S^1/2, and S^1/2 b
+    for i in 0..n {
+        let ci = c * root[i];
+        for j in 0..=i {
+            a[i * n + j] = ci * w[i * n + j] * root[j];
+        }
+        a[i * n + i] += 1.0;
+        z[i] = root[i] * b[i];
+    }
+    // L D L^T by columns: column k (L_ik d_k) is copied out, then each later row's part up to
+    // the diagonal is updated by it; a[i][k] becomes L_ik, a[k][k] holds 1 / d_k
+    for k in 0..n {
+        let d = a[k * n + k];
+        if !(d > 0.0 && d.is_finite()) {
+            return false;
+        }
+        let inverse = 1.0 / d;
+        a[k * n + k] = inverse;
+        for i in k + 1..n {
+            column[i] = a[i * n + k];
+        }
+        for i in k + 1..n {
+            let l = column[i] * inverse;
+            let row = &mut a[i * n + k + 1..i * n + i + 1];
+            for (x, &v) in row.iter_mut().zip(&column[k + 1..=i]) {
+                *x -= l * v;
+            }
+            a[i * n + k] = l;
+        }
+    }
+    // L y = S^1/2 b, D^-1, then L^T z = y (by rows of L from the last)
+    for i in 0..n {
+        let mut t = z[i];
+        for k in 0..i {
+            t -= a[i * n + k] * z[k];
+        }
+        z[i] = t;
+    }
+    for i in 0..n {
+        z[i] *= a[i * n + i];
+    }
+    for i in (0..n).rev() {
+        let zi = z[i];
+        for k in 0..i {
+            z[k] -= a[i * n + k] * zi;
+        }
+    }
+    unscale(w, n, c, root, z, b);
+    true
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -90,5 +302,74 @@ mod tests {
         assert!(super::solve_in_place_with(super::Isa::Portable, &mut a1, n, &mut b1));
         assert!(super::solve_in_place_with(super::Isa::detect(), &mut a2, n, &mut b2));
         assert!(b1.iter().zip(&b2).all(|(p, q)| p.to_bits() == q.to_bits()));
+    }
+
+    /// The product by the nonzeros is nalgebra's dense `gemv(1, A, x, 1)`, bit for bit.
+    #[test]
+    fn the_sparse_product_is_the_dense_one() {
+        let (r, c) = (9, 7);
+        let a = nalgebra::DMatrix::from_fn(
+            r,
+            c,
+            |i, j| if (i * 3 + j) % 4 == 0 { (i as f64 - j as f64) / 3.0 } else { 0.0 },
+        );
+        let x = nalgebra::DVector::from_fn(c, |i, _| 0.7 - i as f64 / 9.0);
+        let mut dense = nalgebra::DVector::from_fn(r, |i, _| 1.0 + i as f64 / 7.0);
+        let mut sparse = dense.clone();
+        dense.gemv(1.0, &a, &x, 1.0);
+        let by_columns = super::SparseByColumns::from_column_major(r, c, a.as_slice());
+        by_columns.mul_add_into(x.as_slice(), sparse.as_mut_slice());
+        assert!(dense.iter().zip(&sparse).all(|(p, q)| p.to_bits() == q.to_bits()), "{dense} {sparse}");
+        assert_eq!(by_columns.entries.len(), a.iter().filter(|v| **v != 0.0).count());
+    }
+
+    /// A symmetric positive semi-definite `W` (a Gram matrix of rank `n - 2`), stiffnesses with
+    /// zeros among them (wheels out of contact), `c = 1.3`.
+    fn newton_system(n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
+        let v: Vec<f64> = (0..n * (n - 2)).map(|k| ((k * 7919) % 101) as f64 / 50.0 - 1.0).collect();
+        let w = (0..n * n)
+            .map(|k| {
+                let (i, j) = (k / n, k % n);
+                1e-9 * (0..n - 2).map(|m| v[i * (n - 2) + m] * v[j * (n - 2) + m]).sum::<f64>()
+            })
+            .collect();
+        let s = (0..n).map(|i| if i % 5 == 3 { 0.0 } else { 1e9 * (1.0 + i as f64) }).collect();
+        let b = (0..n).map(|i| (i as f64 - 5.5) * 1e-5).collect();
+        (w, s, b)
+    }
+
+    /// `(I + c W S) x = b` solved in its symmetric form is the general solve's `x` (to rounding),
+    /// on every instruction set bit for bit; a negative stiffness is refused with `b` untouched.
+    #[test]
+    fn the_symmetric_newton_solve_is_the_general_one() {
+        // 14: the Thalys (padded rows), 20: with gap supports (by columns)
+        for n in [14, 20] {
+            symmetric_newton_solve_of(n);
+        }
+    }
+
+    fn symmetric_newton_solve_of(n: usize) {
+        let c = 1.3;
+        let (w, s, b) = newton_system(n);
+        let mut general: Vec<f64> = (0..n * n).map(|k| c * w[k] * s[k % n] + f64::from(k % (n + 1) == 0)).collect();
+        let mut x = b.clone();
+        assert!(super::solve_in_place(&mut general, n, &mut x));
+        let mut work = vec![0.0; super::identity_plus_scaled_work_len(n)];
+        let mut by_isa = Vec::new();
+        for isa in [super::Isa::Portable, super::Isa::detect()] {
+            let mut y = b.clone();
+            assert!(super::solve_identity_plus_scaled_with(isa, &w, n, c, &s, &mut y, &mut work));
+            let scale = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+            for (p, q) in x.iter().zip(&y) {
+                assert!((p - q).abs() <= 1e-12 * scale, "{p} against {q}");
+            }
+            by_isa.push(y);
+        }
+        assert!(by_isa[0].iter().zip(&by_isa[1]).all(|(p, q)| p.to_bits() == q.to_bits()));
+        let mut negative = s.clone();
+        negative[4] = -1.0;
+        let mut y = b.clone();
+        assert!(!super::solve_identity_plus_scaled(&w, n, c, &negative, &mut y, &mut work));
+        assert_eq!(y, b);
     }
 }

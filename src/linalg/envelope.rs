@@ -387,62 +387,76 @@ impl EnvelopeCholesky {
     /// every row is a sum of fused multiply-adds (one rounding each: the same bits with or without
     /// FMA instructions, [`super::lanes`]), and the band rows run with a fixed width.
     pub fn solve_in_place(&self, rhs: &mut [f64], work: &mut [f64]) {
+        self.solve_from(None, rhs, work)
+    }
+
+    /// Writes `A^-1 b` into `x` (the same bits as [`Self::solve_in_place`] on a copy of `b`,
+    /// without the copy); `work` as there.
+    pub fn solve_into(&self, b: &[f64], x: &mut [f64], work: &mut [f64]) {
+        assert!(b.len() == self.n(), "the right-hand side has {} entries, not {}", b.len(), self.n());
+        self.solve_from(Some(b), x, work)
+    }
+
+    /// `x = A^-1 b`, `b` being `x` itself when `None`: every substitution reads its right-hand
+    /// side into `work` before it writes `x`.
+    fn solve_from(&self, b: Option<&[f64]>, x: &mut [f64], work: &mut [f64]) {
         let len = self.solve_work_len();
-        assert!(rhs.len() == self.n(), "the right-hand side has {} entries, not {}", rhs.len(), self.n());
+        assert!(x.len() == self.n(), "the solution has {} entries, not {}", x.len(), self.n());
         assert!(work.len() >= len, "the solve's work memory has {} entries, not {len}", work.len());
         let work = &mut work[..len];
         match self.isa {
             #[cfg(target_arch = "x86_64")]
             // SAFETY: `Isa::Avx2Fma` is only made by `Isa::detect` on a CPU with AVX2 and FMA.
-            Isa::Avx2Fma => unsafe { self.solve_avx2_fma(rhs, work) },
-            _ => self.solve_any_width(rhs, work),
+            Isa::Avx2Fma => unsafe { self.solve_avx2_fma(b, x, work) },
+            _ => self.solve_any_width(b, x, work),
         }
     }
 
     /// [`Self::solve_any_width`] compiled for AVX2 and FMA (the same operations: the same bits).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2,fma")]
-    fn solve_avx2_fma(&self, rhs: &mut [f64], work: &mut [f64]) {
-        self.solve_any_width(rhs, work)
+    fn solve_avx2_fma(&self, b: Option<&[f64]>, x: &mut [f64], work: &mut [f64]) {
+        self.solve_any_width(b, x, work)
     }
 
     /// The substitutions for the band width, `work` as long as the solve needs.
     #[inline(always)]
-    fn solve_any_width(&self, rhs: &mut [f64], work: &mut [f64]) {
+    fn solve_any_width(&self, b: Option<&[f64]>, x: &mut [f64], work: &mut [f64]) {
         match self.structure.w {
-            1 => self.solve_with::<1>(rhs, work),
-            2 => self.solve_with::<2>(rhs, work),
-            3 => self.solve_with::<3>(rhs, work),
-            4 => self.solve_with::<4>(rhs, work),
-            5 => self.solve_with::<5>(rhs, work),
-            6 => self.solve_with::<6>(rhs, work),
-            7 => self.solve_with::<7>(rhs, work),
-            8 => self.solve_with::<8>(rhs, work),
-            _ => self.solve_with::<0>(rhs, work),
+            1 => self.solve_with::<1>(b, x, work),
+            2 => self.solve_with::<2>(b, x, work),
+            3 => self.solve_with::<3>(b, x, work),
+            4 => self.solve_with::<4>(b, x, work),
+            5 => self.solve_with::<5>(b, x, work),
+            6 => self.solve_with::<6>(b, x, work),
+            7 => self.solve_with::<7>(b, x, work),
+            8 => self.solve_with::<8>(b, x, work),
+            _ => self.solve_with::<0>(b, x, work),
         }
     }
 
     /// The substitutions with band width `W` known at compile time (`W = 0`: `w` at run time).
     /// `work`: `w` zeros, then the right-hand side in factor order.
     #[inline(always)]
-    fn solve_with<const W: usize>(&self, rhs: &mut [f64], work: &mut [f64]) {
+    fn solve_with<const W: usize>(&self, b: Option<&[f64]>, rhs: &mut [f64], work: &mut [f64]) {
         let EnvelopeStructure { order, band_rows, .. } = &*self.structure;
         let band_rows = *band_rows;
         let w = if W == 0 { self.structure.w } else { W };
         if let (Some(chains), true) = (&self.chains, W > 0) {
-            return self.solve_chained::<W>(chains, rhs, work);
+            return self.solve_chained::<W>(chains, b, rhs, work);
         }
         let n = order.len();
+        let input = b.unwrap_or(rhs);
         let work = &mut work[..w + n];
         let (pad, y) = work.split_at_mut(w);
         pad.iter_mut().for_each(|x| *x = 0.0);
         if self.structure.identity_order {
-            for ((yk, r), s) in y.iter_mut().zip(&*rhs).zip(&self.inv_diag) {
+            for ((yk, r), s) in y.iter_mut().zip(input).zip(&self.inv_diag) {
                 *yk = r * s;
             }
         } else {
             for ((yk, &d), s) in y.iter_mut().zip(order).zip(&self.inv_diag) {
-                *yk = rhs[d] * s;
+                *yk = input[d] * s;
             }
         }
         let z = work;
@@ -503,7 +517,7 @@ impl EnvelopeCholesky {
     /// The substitutions with the band's cut into chains ([`BandChains`]): the head rows and the
     /// full rows in `work[..W + n]` (row `i` at `W + i`), the band's parts side by side after it.
     #[inline(always)]
-    fn solve_chained<const W: usize>(&self, chains: &BandChains, rhs: &mut [f64], work: &mut [f64]) {
+    fn solve_chained<const W: usize>(&self, chains: &BandChains, b: Option<&[f64]>, rhs: &mut [f64], work: &mut [f64]) {
         let EnvelopeStructure { order, band_rows, identity_order, .. } = &*self.structure;
         let (band_rows, n, head) = (*band_rows, order.len(), chains.head());
         let dof = |k: usize| if *identity_order { k } else { order[k] };
@@ -511,8 +525,9 @@ impl EnvelopeCholesky {
         let lanes = &mut lanes[..chains.lanes_len()];
         let part_rows = lanes.len() / PARTS;
         z[..W].iter_mut().for_each(|x| *x = 0.0);
+        let input = b.unwrap_or(rhs);
         for i in (0..head).chain(band_rows..n) {
-            z[W + i] = rhs[dof(i)] * self.inv_diag[i];
+            z[W + i] = input[dof(i)] * self.inv_diag[i];
         }
         // the band's row `head + p part_rows + k` is lane `p` of step `k` (the order's branch
         // out of the loops: each map compiled on its own)
@@ -520,9 +535,9 @@ impl EnvelopeCholesky {
         let in_order = |k: usize, p: usize| head + p * part_rows + k;
         let reordered = |k: usize, p: usize| order[head + p * part_rows + k];
         if *identity_order {
-            scale_into_parts(rhs, inv_diag_by_lanes, lanes, in_order);
+            scale_into_parts(input, inv_diag_by_lanes, lanes, in_order);
         } else {
-            scale_into_parts(rhs, inv_diag_by_lanes, lanes, reordered);
+            scale_into_parts(input, inv_diag_by_lanes, lanes, reordered);
         }
         // L z = b: the head rows, the band's parts, then the full rows
         for (i, row) in self.band.chunks_exact(W).take(head).enumerate() {

@@ -193,8 +193,18 @@ impl RingDiagonals {
         };
         let mut acc: [__m256d; REGISTERS] = std::array::from_fn(|r| load(start.as_ptr(), r));
         let j0 = i0 % self.period;
+        // a period dividing the register's 4 lanes (the rigid slab's 2) gives every register of
+        // a diagonal the same four values: loaded once, they leave the load ports to `x`
+        let one_register = 4 % self.period == 0;
         for k in 0..self.diagonals.len() {
             let (values, xs) = self.operands(x, k, i0, j0);
+            if one_register {
+                let v = load(values.as_ptr(), 0);
+                for (r, a) in acc.iter_mut().enumerate() {
+                    *a = _mm256_fmadd_pd(v, load(xs.as_ptr(), r), *a);
+                }
+                continue;
+            }
             for (r, a) in acc.iter_mut().enumerate() {
                 *a = _mm256_fmadd_pd(load(values.as_ptr(), r), load(xs.as_ptr(), r), *a);
             }

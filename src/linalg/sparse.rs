@@ -166,6 +166,12 @@ impl MassDampingStiffness {
         }
     }
 
+    /// The rows after which the step's product repeats (the track's repeating unit; `n` for a
+    /// track that does not repeat), or `None` when it is not stored by cyclic diagonals.
+    pub fn product_period(&self) -> Option<usize> {
+        self.ring.as_ref().map(RingDiagonals::period)
+    }
+
     /// The work memory of [`Self::mul_mass_damping`]'s `x_m` and `x_c`.
     pub fn product_vectors(&self) -> RingVectors {
         RingVectors::new(self.n, self.ring.as_ref().map_or(0, RingDiagonals::reach))

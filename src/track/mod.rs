@@ -627,6 +627,24 @@ fn add_discrete_support(
     Ok(probe)
 }
 
+/// The element `node` and its local coordinate `xi` of a support at `s` element lengths round
+/// a ring of `n` elements. A support within [`SUPPORT_ON_NODE_TOLERANCE`] of a node stands on it:
+/// `offset + k spacing` rounded a little off a node would otherwise couple it to the node's
+/// rotation and to the next node by shape functions of about 1e-10, a rounding residue that
+/// differs from sleeper to sleeper and would break the repeating unit of the track's matrices
+/// (`linalg::ring_product`).
+fn support_node(s: f64, n: usize) -> (usize, f64) {
+    let nearest = s.round();
+    if (s - nearest).abs() <= SUPPORT_ON_NODE_TOLERANCE {
+        return ((nearest as usize) % n, 0.0);
+    }
+    let node = (s.floor() as usize).min(n - 1);
+    (node, s - node as f64)
+}
+
+/// How close to a node, in element lengths, a discrete support stands on it.
+const SUPPORT_ON_NODE_TOLERANCE: f64 = 1e-9;
+
 /// The points `offset + k spacing` of a support over `extent` as a probe's point set; a wheel is
 /// over them where the layer `upper` (a masses layer or a beam under the rail) exists, or, for a
 /// support on the rail, where the support does.
@@ -816,9 +834,7 @@ fn attachment_dofs(
             if !matches!(d.layers.get(l), Some(Layer::Beam { .. })) {
                 return Err(Error::invalid(key, format!("layer {l} is not a beam")));
             }
-            let s = x / le;
-            let node = (s.floor() as usize).min(n - 1);
-            let xi = s - node as f64;
+            let (node, xi) = support_node(x / le, n);
             let shape = d.beam_shape_functions(l, node, xi);
             let b = numbering.base[l];
             let next = (node + 1) % n;

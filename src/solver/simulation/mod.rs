@@ -20,7 +20,7 @@ use crate::error::{check_range, Error, Result};
 use crate::limits::{
     HHT_ALPHA_MIN, INPUT_IRREGULARITY_MAX_M, PRESCRIBED_FORCE_MAX_N, SPEED_MAX_M_S, TIME_STEP_MAX_S, TIME_STEP_MIN_S,
 };
-use crate::linalg::dense;
+use crate::linalg::dense::{self, SparseByColumns};
 use crate::linalg::envelope::EnvelopeCholesky;
 use crate::linalg::lanes::{dispatch, Isa};
 use crate::linalg::ring_product::RingVectors;
@@ -175,6 +175,7 @@ struct Work {
     residual: Vec<f64>,
     newton_step: Vec<f64>,
     compliance: Vec<f64>,
+    /// The Newton system's work memory (its general form's matrix in the first `n * n`).
     jacobian: Vec<f64>,
     /// The irregularity inputs under the wheels at the start of an [`Simulation::advance`].
     wheel_inputs_at_start: Vec<f64>,
@@ -198,6 +199,8 @@ pub struct Simulation {
     /// The factored static stiffness of the track (None: rigid), for every static solution.
     static_factor: Option<EnvelopeCholesky>,
     op: StepOperator,
+    /// The vehicle's mass, damping and stiffness matrices by their nonzeros (the step's products).
+    vehicle_matrices: [SparseByColumns; 3],
     time_s: f64,
     /// Time and step count when the step size last changed: `time_s = base + (steps - n) dt`.
     time_base_s: f64,
@@ -303,7 +306,7 @@ impl Simulation {
             residual: vec![0.0; n],
             newton_step: vec![0.0; n],
             compliance: vec![0.0; n * n],
-            jacobian: vec![0.0; n * n],
+            jacobian: vec![0.0; dense::identity_plus_scaled_work_len(n)],
             wheel_inputs_at_start: vec![0.0; nw],
             isa: Isa::detect(),
         };
@@ -315,7 +318,11 @@ impl Simulation {
         };
         let train_length = model.vehicle.wheels.iter().map(|w| w.offset_m).fold(0.0, f64::max);
         let comfort = RunningComfort::new(model.vehicle.carbodies.len(), dt, 0.0);
+        let by_columns = |m: &DMatrix<f64>| SparseByColumns::from_column_major(m.nrows(), m.ncols(), m.as_slice());
+        let v = &model.vehicle;
+        let vehicle_matrices = [by_columns(&v.mass), by_columns(&v.damping), by_columns(&v.stiffness)];
         let mut sim = Simulation {
+            vehicle_matrices,
             forces: vec![0.0; n],
             contact_loss_steps: 0,
             spare_operators: Vec::new(),
@@ -705,9 +712,10 @@ impl Simulation {
         let (vm, vc, vk) = (w.vm.as_mut_slice(), w.vc.as_mut_slice(), w.vk.as_mut_slice());
         self.vehicle.history(h, vm, vc, vk);
         w.v_rhs.copy_from(&v.gravity_load);
-        w.v_rhs.gemv(1.0, &v.mass, &w.vm, 1.0);
-        w.v_rhs.gemv(1.0, &v.damping, &w.vc, 1.0);
-        w.v_rhs.gemv(1.0, &v.stiffness, &w.vk, 1.0);
+        let [mass, damping, stiffness] = &self.vehicle_matrices;
+        mass.mul_add_into(w.vm.as_slice(), w.v_rhs.as_mut_slice());
+        damping.mul_add_into(w.vc.as_slice(), w.v_rhs.as_mut_slice());
+        stiffness.mul_add_into(w.vk.as_slice(), w.v_rhs.as_mut_slice());
         for (wheel, f) in v.wheels.iter().zip(&self.forces) {
             if let Some(d) = wheel.dof {
                 w.v_rhs[d] += h.alpha * f;
@@ -770,8 +778,7 @@ impl Simulation {
             for (g, f) in t.gaps.iter().zip(&w.force[w.points_new.len()..]) {
                 w.rhs[g.dof] -= c1 * f;
             }
-            w.u_new.copy_from_slice(&w.rhs);
-            factor.solve_in_place(&mut w.u_new, &mut w.solve);
+            factor.solve_into(&w.rhs, &mut w.u_new, &mut w.solve);
         }
         for k in 0..v.ndof() {
             let mut z = w.v_tmp[k];
@@ -933,13 +940,27 @@ fn solve_contact(law: &PointLaws<'_>, c1: f64, n: usize, w: &mut Work, old_force
             return Some(iteration);
         }
         for i in 0..n {
-            for j in 0..n {
-                w.jacobian[i * n + j] = c1 * w.compliance[i * n + j] * w.stiffness[j] + if i == j { 1.0 } else { 0.0 };
-            }
             w.newton_step[i] = -w.residual[i];
         }
-        if !dense::solve_in_place_with(w.isa, &mut w.jacobian, n, &mut w.newton_step) {
-            return None;
+        // the Jacobian I + c1 W S in its symmetric form; the general solve if that is refused
+        if !dense::solve_identity_plus_scaled_with(
+            w.isa,
+            &w.compliance,
+            n,
+            c1,
+            &w.stiffness,
+            &mut w.newton_step,
+            &mut w.jacobian,
+        ) {
+            for i in 0..n {
+                for j in 0..n {
+                    w.jacobian[i * n + j] =
+                        c1 * w.compliance[i * n + j] * w.stiffness[j] + if i == j { 1.0 } else { 0.0 };
+                }
+            }
+            if !dense::solve_in_place_with(w.isa, &mut w.jacobian, n, &mut w.newton_step) {
+                return None;
+            }
         }
         let mut lambda = 1.0;
         loop {
