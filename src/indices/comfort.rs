@@ -83,6 +83,10 @@ pub struct SlidingMeanSquare {
     next: usize,
     filled: usize,
     total: f64,
+    /// The block sums written since the window last wrapped, added as they were written: at the
+    /// wrap, the exact sum of every block in order (`block_sums.iter().sum()`, bit for bit)
+    /// without a pass over the window in one step.
+    pass_sum: f64,
     partial_sum: f64,
     partial_len: usize,
 }
@@ -99,6 +103,8 @@ impl SlidingMeanSquare {
             next: 0,
             filled: 0,
             total: 0.0,
+            // the neutral element of a float sum
+            pass_sum: -0.0,
             partial_sum: 0.0,
             partial_len: 0,
         }
@@ -114,11 +120,13 @@ impl SlidingMeanSquare {
         let blocks = self.block_sums.len();
         self.total += self.partial_sum - self.block_sums[self.next];
         self.block_sums[self.next] = self.partial_sum;
+        self.pass_sum += self.partial_sum;
         self.next = (self.next + 1) % blocks;
         self.filled = (self.filled + 1).min(blocks);
         if self.next == 0 {
             // Once a window: the exact sum again, so that rounding does not accumulate.
-            self.total = self.block_sums.iter().sum();
+            self.total = self.pass_sum;
+            self.pass_sum = -0.0;
         }
         self.partial_sum = 0.0;
         self.partial_len = 0;
@@ -147,6 +155,8 @@ impl SlidingMeanSquare {
             return Err("corrupt state (comfort window position)".into());
         };
         (self.next, self.filled, self.partial_len) = (next, filled, partial_len);
+        // the blocks before `next` are those written since the window last wrapped, in order
+        self.pass_sum = self.block_sums[..next].iter().sum();
         (self.total, self.partial_sum) = (r.get_f64()?, r.get_f64()?);
         // the running total may round below 0; the block sums are sums of squares
         let finite = self.total.is_finite() && self.partial_sum.is_finite();
@@ -389,5 +399,44 @@ impl ComfortMonitor {
             wk_rms_m_s2: per_point(PointComfort::wk_rms_m_s2),
             vdv_m_s1_75: per_point(PointComfort::vdv_m_s1_75),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// At every wrap the running total is the exact sum of the blocks in order (what the window
+    /// summed in one pass before), and a window restored in the middle of a pass wraps to the
+    /// same bits as the one it was saved from.
+    #[test]
+    fn the_total_at_each_wrap_is_the_exact_sum_of_the_blocks() {
+        let value = |n: usize| ((n as f64) * 0.37).sin() * (1.0 + 1e-3 * n as f64);
+        let mut window = SlidingMeanSquare::new(3333);
+        let mut restored = None;
+        let mut wraps = 0;
+        for n in 0..20_000 {
+            window.push(value(n));
+            if n == 4321 {
+                let mut w = ByteWriter::default();
+                window.write_state(&mut w);
+                let bytes = w.into_bytes();
+                let mut copy = SlidingMeanSquare::new(3333);
+                copy.read_state(&mut ByteReader::new(&bytes)).unwrap();
+                restored = Some(copy);
+            } else if let Some(copy) = &mut restored {
+                copy.push(value(n));
+            }
+            if window.next == 0 && window.partial_len == 0 {
+                wraps += 1;
+                let exact: f64 = window.block_sums.iter().sum();
+                assert_eq!(window.total.to_bits(), exact.to_bits(), "wrap {wraps}");
+                if let Some(copy) = &restored {
+                    assert_eq!(copy.total.to_bits(), window.total.to_bits(), "the restored window at wrap {wraps}");
+                }
+            }
+        }
+        assert_eq!(wraps, 20_000 / 3333);
+        assert!(restored.is_some(), "restored mid-pass");
     }
 }
