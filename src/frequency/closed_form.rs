@@ -6,7 +6,8 @@ use nalgebra::Complex;
 
 type C64 = Complex<f64>;
 
-/// The foundation and beam of [`winkler_beam_receptance`].
+/// An infinite Euler–Bernoulli beam on a viscoelastic Winkler foundation: its bending stiffness,
+/// mass and foundation, and its receptance ([`WinklerBeam::receptance_m_per_n`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WinklerBeam {
     pub bending_stiffness_nm2: f64,

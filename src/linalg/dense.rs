@@ -105,14 +105,14 @@ pub const fn identity_plus_scaled_work_len(n: usize) -> usize {
 
 dispatch! {
     /// Solves `(I + c W S) x = b` in place (`b` becomes `x`), with `W` symmetric positive
-    /// semi-definite (`n x n` row-major; its lower triangle read) and `S = diag(s)`, `s >= 0`:
-    /// the contact iteration's Newton system (docs/model.md#contact-iteration). With
-    /// `z = S^1/2 x` it is the symmetric `(I + c S^1/2 W S^1/2) z = S^1/2 b`, positive definite
-    /// with every pivot at least 1 in exact arithmetic, factored as `L D L^T` without pivoting;
-    /// then `x = b - c W S^1/2 z`. Half the work of [`solve_in_place`], one division a column.
-    /// `work` holds [`identity_plus_scaled_work_len`] values. Returns `false`, with `b`
-    /// unchanged, when a stiffness is negative or not finite or a pivot is not positive (the
-    /// caller then solves the general system).
+    /// semi-definite (`n x n` row-major) and `S = diag(s)`, `s >= 0`: the contact iteration's
+    /// Newton system (docs/model.md#contact-iteration). With `z = S^1/2 x` it is the symmetric
+    /// `(I + c S^1/2 W S^1/2) z = S^1/2 b`, positive definite with every pivot at least 1 in
+    /// exact arithmetic, eliminated without pivoting (`L D L^T`: no pivot search, no row swaps,
+    /// one division a column); then `x = b - c W S^1/2 z`. `work` holds
+    /// [`identity_plus_scaled_work_len`] values (used beyond 15 unknowns). Returns
+    /// `false`, with `b` unchanged, when a stiffness is negative or not finite or a pivot is not
+    /// positive (the caller then solves the general system).
     pub fn solve_identity_plus_scaled_with => identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64], work: &mut [f64]) -> bool
 }
 

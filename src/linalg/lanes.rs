@@ -5,7 +5,7 @@
 //! CPU has them, and on the baseline target elsewhere (a fused multiply-add is then the C
 //! library's): both run the same operations in the same order, so both give the same bits, and a
 //! result does not depend on the machine, only its speed does. A kernel without intrinsics is
-//! compiled twice by [`dispatch`].
+//! compiled twice by `dispatch!`.
 //!
 //! ```
 //! use darts::linalg::lanes::{pair_dot, Isa};
