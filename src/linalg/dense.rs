@@ -94,13 +94,8 @@ impl SparseByColumns {
 }
 
 /// [`solve_identity_plus_scaled_with`] on this machine's instruction set.
-pub fn solve_identity_plus_scaled(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64], work: &mut [f64]) -> bool {
-    solve_identity_plus_scaled_with(Isa::detect(), w, n, c, s, b, work)
-}
-
-/// Work memory of [`solve_identity_plus_scaled`] for `n` unknowns.
-pub const fn identity_plus_scaled_work_len(n: usize) -> usize {
-    n * n + 3 * n
+pub fn solve_identity_plus_scaled(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool {
+    solve_identity_plus_scaled_with(Isa::detect(), w, n, c, s, b)
 }
 
 dispatch! {
@@ -109,26 +104,17 @@ dispatch! {
     /// Newton system (docs/model.md#contact-iteration). With `z = S^1/2 x` it is the symmetric
     /// `(I + c S^1/2 W S^1/2) z = S^1/2 b`, positive definite with every pivot at least 1 in
     /// exact arithmetic, eliminated without pivoting (`L D L^T`: no pivot search, no row swaps,
-    /// one division a column); then `x = b - c W S^1/2 z`. `work` holds
-    /// [`identity_plus_scaled_work_len`] values (used beyond 15 unknowns). Returns
-    /// `false`, with `b` unchanged, when a stiffness is negative or not finite or a pivot is not
-    /// positive (the caller then solves the general system).
-    pub fn solve_identity_plus_scaled_with => identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64], work: &mut [f64]) -> bool
+    /// one division a column), on the stack in rows padded to four AVX2 registers; then
+    /// `x = b - c W S^1/2 z`. Returns `false`, with `b` unchanged, for more than 15 unknowns (a
+    /// track with gap supports), a stiffness negative or not finite, or a pivot not positive:
+    /// the caller then solves the general system ([`solve_in_place`]).
+    pub fn solve_identity_plus_scaled_with => identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool
 }
 
-#[inline(always)]
-fn identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64], work: &mut [f64]) -> bool {
-    if n <= PADDED_MAX {
-        identity_plus_scaled_padded(w, n, c, s, b)
-    } else {
-        identity_plus_scaled_by_columns(w, n, c, s, b, work)
-    }
-}
-
-/// Values in a padded row of [`identity_plus_scaled_padded`]: four AVX2 registers.
+/// Values in a padded row of [`identity_plus_scaled_kernel`]: four AVX2 registers.
 const PADDED_ROW: usize = 16;
 
-/// Most unknowns [`identity_plus_scaled_padded`] takes: the right-hand side is the last column.
+/// Most unknowns [`identity_plus_scaled_kernel`] takes: the right-hand side is the last column.
 const PADDED_MAX: usize = PADDED_ROW - 1;
 
 /// `S^1/2` of the stiffnesses `s` (`n` of them) in `root`; false if one is negative or not finite.
@@ -156,14 +142,16 @@ fn unscale(w: &[f64], n: usize, c: f64, root: &[f64], z: &[f64], b: &mut [f64]) 
     }
 }
 
-/// [`solve_identity_plus_scaled_with`] for at most [`PADDED_MAX`] unknowns, on the stack: the
-/// symmetric matrix in rows of [`PADDED_ROW`] with `S^1/2 b` in the last column, eliminated
+/// [`solve_identity_plus_scaled_with`]: the symmetric matrix in rows of [`PADDED_ROW`] with `S^1/2 b` in the last column, eliminated
 /// without pivoting by whole rows (a few full-width operations a row, no short loops), then
 /// substituted back by whole-row dot products whose unknowns not yet found are zero. The columns
 /// left of the diagonal keep the elimination's rounding residues; each meets a zero unknown.
 #[inline(always)]
-fn identity_plus_scaled_padded(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool {
+fn identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool {
     const LAST: usize = PADDED_ROW - 1;
+    if n > PADDED_MAX {
+        return false;
+    }
     let mut root = [0.0; PADDED_ROW];
     if !square_roots(&s[..n], &mut root[..n]) {
         return false;
@@ -210,67 +198,6 @@ fn row_dot(a: &[f64; PADDED_ROW], x: &[f64; PADDED_ROW]) -> f64 {
         }
     }
     (sums[0] + sums[2]) + (sums[1] + sums[3])
-}
-
-/// [`solve_identity_plus_scaled_with`] for any number of unknowns, in `work`: `L D L^T` by
-/// columns.
-#[inline(always)]
-fn identity_plus_scaled_by_columns(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64], work: &mut [f64]) -> bool {
-    let (a, rest) = work[..identity_plus_scaled_work_len(n)].split_at_mut(n * n);
-    let (root, rest) = rest.split_at_mut(n);
-    let (z, column) = rest.split_at_mut(n);
-    if !square_roots(&s[..n], root) {
-        return false;
-    }
-    // the lower triangle of I + c S^1/2 W S^1/2, and S^1/2 b
-    for i in 0..n {
-        let ci = c * root[i];
-        for j in 0..=i {
-            a[i * n + j] = ci * w[i * n + j] * root[j];
-        }
-        a[i * n + i] += 1.0;
-        z[i] = root[i] * b[i];
-    }
-    // L D L^T by columns: column k (L_ik d_k) is copied out, then each later row's part up to
-    // the diagonal is updated by it; a[i][k] becomes L_ik, a[k][k] holds 1 / d_k
-    for k in 0..n {
-        let d = a[k * n + k];
-        if !(d > 0.0 && d.is_finite()) {
-            return false;
-        }
-        let inverse = 1.0 / d;
-        a[k * n + k] = inverse;
-        for i in k + 1..n {
-            column[i] = a[i * n + k];
-        }
-        for i in k + 1..n {
-            let l = column[i] * inverse;
-            let row = &mut a[i * n + k + 1..i * n + i + 1];
-            for (x, &v) in row.iter_mut().zip(&column[k + 1..=i]) {
-                *x -= l * v;
-            }
-            a[i * n + k] = l;
-        }
-    }
-    // L y = S^1/2 b, D^-1, then L^T z = y (by rows of L from the last)
-    for i in 0..n {
-        let mut t = z[i];
-        for k in 0..i {
-            t -= a[i * n + k] * z[k];
-        }
-        z[i] = t;
-    }
-    for i in 0..n {
-        z[i] *= a[i * n + i];
-    }
-    for i in (0..n).rev() {
-        let zi = z[i];
-        for k in 0..i {
-            z[k] -= a[i * n + k] * zi;
-        }
-    }
-    unscale(w, n, c, root, z, b);
-    true
 }
 
 #[cfg(test)]
@@ -339,13 +266,18 @@ mod tests {
     }
 
     /// `(I + c W S) x = b` solved in its symmetric form is the general solve's `x` (to rounding),
-    /// on every instruction set bit for bit; a negative stiffness is refused with `b` untouched.
+    /// on every instruction set bit for bit, up to 15 unknowns; a negative stiffness, and more
+    /// unknowns (gap supports: the caller's general solve), are refused with `b` untouched.
     #[test]
     fn the_symmetric_newton_solve_is_the_general_one() {
-        // 14: the Thalys (padded rows), 20: with gap supports (by columns)
-        for n in [14, 20] {
+        // 14: the Thalys; 15: the most the padded rows take
+        for n in [3, 14, 15] {
             symmetric_newton_solve_of(n);
         }
+        let (w, s, b) = newton_system(20);
+        let mut y = b.clone();
+        assert!(!super::solve_identity_plus_scaled(&w, 20, 1.3, &s, &mut y));
+        assert_eq!(y, b);
     }
 
     fn symmetric_newton_solve_of(n: usize) {
@@ -354,11 +286,10 @@ mod tests {
         let mut general: Vec<f64> = (0..n * n).map(|k| c * w[k] * s[k % n] + f64::from(k % (n + 1) == 0)).collect();
         let mut x = b.clone();
         assert!(super::solve_in_place(&mut general, n, &mut x));
-        let mut work = vec![0.0; super::identity_plus_scaled_work_len(n)];
         let mut by_isa = Vec::new();
         for isa in [super::Isa::Portable, super::Isa::detect()] {
             let mut y = b.clone();
-            assert!(super::solve_identity_plus_scaled_with(isa, &w, n, c, &s, &mut y, &mut work));
+            assert!(super::solve_identity_plus_scaled_with(isa, &w, n, c, &s, &mut y));
             let scale = x.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
             for (p, q) in x.iter().zip(&y) {
                 assert!((p - q).abs() <= 1e-12 * scale, "{p} against {q}");
@@ -367,9 +298,9 @@ mod tests {
         }
         assert!(by_isa[0].iter().zip(&by_isa[1]).all(|(p, q)| p.to_bits() == q.to_bits()));
         let mut negative = s.clone();
-        negative[4] = -1.0;
+        negative[n / 2] = -1.0;
         let mut y = b.clone();
-        assert!(!super::solve_identity_plus_scaled(&w, n, c, &negative, &mut y, &mut work));
+        assert!(!super::solve_identity_plus_scaled(&w, n, c, &negative, &mut y));
         assert_eq!(y, b);
     }
 }

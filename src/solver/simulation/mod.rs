@@ -175,7 +175,7 @@ struct Work {
     residual: Vec<f64>,
     newton_step: Vec<f64>,
     compliance: Vec<f64>,
-    /// The Newton system's work memory (its general form's matrix in the first `n * n`).
+    /// The Newton system's general form, where its symmetric form is refused.
     jacobian: Vec<f64>,
     /// The irregularity inputs under the wheels at the start of an [`Simulation::advance`].
     wheel_inputs_at_start: Vec<f64>,
@@ -306,7 +306,7 @@ impl Simulation {
             residual: vec![0.0; n],
             newton_step: vec![0.0; n],
             compliance: vec![0.0; n * n],
-            jacobian: vec![0.0; dense::identity_plus_scaled_work_len(n)],
+            jacobian: vec![0.0; n * n],
             wheel_inputs_at_start: vec![0.0; nw],
             isa: Isa::detect(),
         };
@@ -943,15 +943,7 @@ fn solve_contact(law: &PointLaws<'_>, c1: f64, n: usize, w: &mut Work, old_force
             w.newton_step[i] = -w.residual[i];
         }
         // the Jacobian I + c1 W S in its symmetric form; the general solve if that is refused
-        if !dense::solve_identity_plus_scaled_with(
-            w.isa,
-            &w.compliance,
-            n,
-            c1,
-            &w.stiffness,
-            &mut w.newton_step,
-            &mut w.jacobian,
-        ) {
+        if !dense::solve_identity_plus_scaled_with(w.isa, &w.compliance, n, c1, &w.stiffness, &mut w.newton_step) {
             for i in 0..n {
                 for j in 0..n {
                     w.jacobian[i * n + j] =
