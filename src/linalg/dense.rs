@@ -104,18 +104,17 @@ dispatch! {
     /// Newton system (docs/model.md#contact-iteration). With `z = S^1/2 x` it is the symmetric
     /// `(I + c S^1/2 W S^1/2) z = S^1/2 b`, positive definite with every pivot at least 1 in
     /// exact arithmetic, eliminated without pivoting (`L D L^T`: no pivot search, no row swaps,
-    /// one division a column), on the stack in rows padded to four AVX2 registers; then
-    /// `x = b - c W S^1/2 z`. Returns `false`, with `b` unchanged, for more than 15 unknowns (a
-    /// track with gap supports), a stiffness negative or not finite, or a pivot not positive:
-    /// the caller then solves the general system ([`solve_in_place`]).
+    /// one division a column), on the stack in rows padded to four AVX2 registers (8 or 16 beyond
+    /// 15 unknowns); then
+    /// `x = b - c W S^1/2 z`. Returns `false`, with `b` unchanged, for more than 63 unknowns (a
+    /// train and gap supports beyond the widest padded row), a stiffness negative or not finite,
+    /// or a pivot not positive: the caller then solves the general system ([`solve_in_place`]).
     pub fn solve_identity_plus_scaled_with => identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool
 }
 
-/// Values in a padded row of [`identity_plus_scaled_kernel`]: four AVX2 registers.
-const PADDED_ROW: usize = 16;
-
-/// Most unknowns [`identity_plus_scaled_kernel`] takes: the right-hand side is the last column.
-const PADDED_MAX: usize = PADDED_ROW - 1;
+/// Values in a padded row of [`padded_kernel`]: four AVX2 registers, or eight or sixteen for the
+/// larger systems of longer trains and of gap supports.
+const PADDED_ROWS: [usize; 3] = [16, 32, 64];
 
 /// `S^1/2` of the stiffnesses `s` (`n` of them) in `root`; false if one is negative or not finite.
 #[inline(always)]
@@ -142,30 +141,44 @@ fn unscale(w: &[f64], n: usize, c: f64, root: &[f64], z: &[f64], b: &mut [f64]) 
     }
 }
 
-/// [`solve_identity_plus_scaled_with`]: the symmetric matrix in rows of [`PADDED_ROW`] with `S^1/2 b` in the last column, eliminated
-/// without pivoting by whole rows (a few full-width operations a row, no short loops), then
-/// substituted back by whole-row dot products whose unknowns not yet found are zero. The columns
-/// left of the diagonal keep the elimination's rounding residues; each meets a zero unknown.
+/// [`solve_identity_plus_scaled_with`] in the narrowest padded rows that hold the system and its
+/// right-hand side (its last column); false beyond the widest.
 #[inline(always)]
 fn identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool {
-    const LAST: usize = PADDED_ROW - 1;
-    if n > PADDED_MAX {
-        return false;
+    if n < PADDED_ROWS[0] {
+        padded_kernel::<{ PADDED_ROWS[0] }>(w, n, c, s, b)
+    } else if n < PADDED_ROWS[1] {
+        padded_kernel::<{ PADDED_ROWS[1] }>(w, n, c, s, b)
+    } else if n < PADDED_ROWS[2] {
+        padded_kernel::<{ PADDED_ROWS[2] }>(w, n, c, s, b)
+    } else {
+        false
     }
-    let mut root = [0.0; PADDED_ROW];
+}
+
+/// The symmetric matrix in rows of `ROW` values with `S^1/2 b` in the last column (`n < ROW`),
+/// eliminated without pivoting by whole rows (a few full-width operations a row, no short loops),
+/// then substituted back by whole-row dot products whose unknowns not yet found are zero. The
+/// columns left of the diagonal keep the elimination's rounding residues; each meets a zero
+/// unknown.
+#[inline(always)]
+fn padded_kernel<const ROW: usize>(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool {
+    let last = ROW - 1;
+    debug_assert!(n < ROW);
+    let mut root = [0.0; ROW];
     if !square_roots(&s[..n], &mut root[..n]) {
         return false;
     }
-    let mut a = [[0.0; PADDED_ROW]; PADDED_MAX];
+    let mut a = [[0.0; ROW]; ROW];
     for (i, (row, w_row)) in a.iter_mut().zip(w.chunks_exact(n)).enumerate().take(n) {
         let ci = c * root[i];
         for ((x, &wij), &rj) in row.iter_mut().zip(w_row).zip(&root) {
             *x = ci * wij * rj;
         }
         row[i] += 1.0;
-        row[LAST] = root[i] * b[i];
+        row[last] = root[i] * b[i];
     }
-    let mut inverse = [0.0; PADDED_ROW];
+    let mut inverse = [0.0; ROW];
     for k in 0..n {
         let d = a[k][k];
         if !(d > 0.0 && d.is_finite()) {
@@ -180,9 +193,9 @@ fn identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [
             }
         }
     }
-    let mut z = [0.0; PADDED_ROW];
+    let mut z = [0.0; ROW];
     for i in (0..n).rev() {
-        z[i] = (a[i][LAST] - row_dot(&a[i], &z)) * inverse[i];
+        z[i] = (a[i][last] - row_dot(&a[i], &z)) * inverse[i];
     }
     unscale(w, n, c, &root[..n], &z[..n], b);
     true
@@ -190,7 +203,7 @@ fn identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [
 
 /// `a . x` over a padded row, in four partial sums (a register's lanes) combined in a fixed order.
 #[inline(always)]
-fn row_dot(a: &[f64; PADDED_ROW], x: &[f64; PADDED_ROW]) -> f64 {
+fn row_dot<const ROW: usize>(a: &[f64; ROW], x: &[f64; ROW]) -> f64 {
     let mut sums = [0.0; 4];
     for (a4, x4) in a.chunks_exact(4).zip(x.chunks_exact(4)) {
         for t in 0..4 {
@@ -266,17 +279,18 @@ mod tests {
     }
 
     /// `(I + c W S) x = b` solved in its symmetric form is the general solve's `x` (to rounding),
-    /// on every instruction set bit for bit, up to 15 unknowns; a negative stiffness, and more
-    /// unknowns (gap supports: the caller's general solve), are refused with `b` untouched.
+    /// on every instruction set bit for bit, up to 63 unknowns; a negative stiffness, and more
+    /// unknowns (the caller's general solve), are refused with `b` untouched.
     #[test]
     fn the_symmetric_newton_solve_is_the_general_one() {
-        // 14: the Thalys; 15: the most the padded rows take
-        for n in [3, 14, 15] {
+        // 14: the Thalys; 15, 31, 63: the most the rows of 16, 32 and 64 take; 17: the Thalys on
+        // three hanging sleepers
+        for n in [3, 14, 15, 16, 17, 31, 32, 63] {
             symmetric_newton_solve_of(n);
         }
-        let (w, s, b) = newton_system(20);
+        let (w, s, b) = newton_system(64);
         let mut y = b.clone();
-        assert!(!super::solve_identity_plus_scaled(&w, 20, 1.3, &s, &mut y));
+        assert!(!super::solve_identity_plus_scaled(&w, 64, 1.3, &s, &mut y));
         assert_eq!(y, b);
     }
 

@@ -104,6 +104,11 @@ pub fn lane_dot(a: &[f64], b: &[f64]) -> f64 {
     s
 }
 
+dispatch! {
+    /// [`lane_dot`] compiled for `isa`: the same bits on every instruction set.
+    pub fn dot => lane_dot(a: &[f64], b: &[f64]) -> f64
+}
+
 /// `sum_k (s[0] a_k + s[1] b_k) r_k` over the common length of `a`, `b` and `r`.
 pub fn pair_dot(isa: Isa, s: [f64; 2], a: &[f64], b: &[f64], r: &[f64]) -> f64 {
     let n = a.len().min(b.len()).min(r.len());
@@ -199,6 +204,10 @@ mod tests {
             assert_eq!(portable.to_bits(), pair_dot(Isa::detect(), s, &a, &b, &r).to_bits(), "n {n}");
             let plain: f64 = (0..n).map(|k| (s[0] * a[k] + s[1] * b[k]) * r[k]).sum();
             assert!((portable - plain).abs() <= 1e-13 * (1.0 + plain.abs()), "n {n}: {portable} vs {plain}");
+            let (fast, one) = (dot(Isa::detect(), &a, &r), dot(Isa::Portable, &a, &r));
+            assert_eq!(fast.to_bits(), one.to_bits(), "dot, n {n}");
+            let plain: f64 = (0..n).map(|k| a[k] * r[k]).sum();
+            assert!((fast - plain).abs() <= 1e-13 * (1.0 + plain.abs()), "dot, n {n}: {fast} vs {plain}");
         }
     }
 }

@@ -5,6 +5,7 @@
 use super::{Simulation, StaticState, Work};
 use crate::error::{Error, Result};
 use crate::linalg::envelope::EnvelopeCholesky;
+use crate::linalg::lanes::dot;
 use crate::linalg::sparse::MassDampingStiffness;
 use crate::solver::statics::solve_static;
 use crate::track::GapSpring;
@@ -33,14 +34,18 @@ pub(super) fn fill_compliance(gaps: &[GapSpring], columns: &[f64], w: &mut Work,
         let column = &columns[g * ndof..(g + 1) * ndof];
         let row = nw + g;
         // the free displacement of the gap's mass, e_g . A^-1 rhs = (A^-1 e_g) . rhs
-        w.delta0[row] = column.iter().zip(&w.rhs).map(|(c, r)| c * r).sum::<f64>() - gap.gap_m;
+        w.delta0[row] = dot(w.isa, column, &w.rhs) - gap.gap_m;
         for i in 0..nw {
             let c = -w.points_new[i].interpolate(column);
             w.compliance[i * n + row] = c;
             w.compliance[row * n + i] = c;
         }
-        for (h, other) in gaps.iter().enumerate() {
-            w.compliance[row * n + nw + h] = column[other.dof];
+        // `(A^-1)[s_g, s_h]` for `h >= g` on both sides: `W` symmetric to the bit, as its
+        // symmetric Newton solve reads it
+        for (h, other) in gaps.iter().enumerate().skip(g) {
+            let c = column[other.dof];
+            w.compliance[row * n + nw + h] = c;
+            w.compliance[(nw + h) * n + row] = c;
         }
     }
 }

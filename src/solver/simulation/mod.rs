@@ -36,6 +36,9 @@ struct StepOperator {
     track: Option<(EnvelopeCholesky, PeriodicCompliance)>,
     /// Inverse of the vehicle's effective matrix (small, dense).
     vehicle_inverse: DMatrix<f64>,
+    /// The columns of `vehicle_inverse` at the wheels' DOFs, row by row (`[k * wheels + j]`: row
+    /// `k`, wheel `j`; zero for a wheel without a DOF), as the step reads them.
+    wheel_columns: Vec<f64>,
     /// Column `g` (`ndof` values) of the inverse of the effective track matrix at the DOF of gap
     /// support `g` (docs/model.md#hanging-sleepers).
     gap_columns: Vec<f64>,
@@ -56,7 +59,8 @@ impl StepOperator {
             None => None,
         };
         let vehicle_inverse = vehicle_inverse(model, w)?;
-        Ok(Self { hht, track, vehicle_inverse, gap_columns })
+        let wheel_columns = wheel_columns(model, &vehicle_inverse);
+        Ok(Self { hht, track, vehicle_inverse, wheel_columns, gap_columns })
     }
 
     /// Makes this the operator of step size `dt`, refactoring the track's effective matrix on
@@ -70,6 +74,7 @@ impl StepOperator {
             self.gap_columns = gaps::columns(factor, &t.gaps);
         }
         self.vehicle_inverse = vehicle_inverse(model, w)?;
+        self.wheel_columns = wheel_columns(model, &self.vehicle_inverse);
         self.hht = hht;
         Ok(())
     }
@@ -84,6 +89,12 @@ fn vehicle_inverse(model: &Model, w: [f64; 3]) -> Result<DMatrix<f64>> {
     } else {
         k_eff.try_inverse().ok_or_else(|| Error::numerical("singular effective vehicle matrix"))
     }
+}
+
+/// [`StepOperator::wheel_columns`] of `inverse`.
+fn wheel_columns(model: &Model, inverse: &DMatrix<f64>) -> Vec<f64> {
+    let wheels = &model.vehicle.wheels;
+    (0..inverse.nrows()).flat_map(|k| wheels.iter().map(move |w| w.dof.map_or(0.0, |d| inverse[(k, d)]))).collect()
 }
 
 /// Displacement, velocity and acceleration of a set of DOFs.
@@ -116,6 +127,12 @@ impl Motion {
     fn advance(&mut self, h: &Hht, u1: &[f64], isa: Isa) {
         advance_with(isa, self, h, u1)
     }
+
+    /// [`Self::advance`], then [`Self::history_without_k`] of the new state, in one pass (the
+    /// same bits as the two apart).
+    fn advance_with_history(&mut self, h: &Hht, u1: &[f64], x: &mut RingVectors, isa: Isa) {
+        advance_with_history_with(isa, self, h, u1, x)
+    }
 }
 
 dispatch! {
@@ -137,6 +154,23 @@ dispatch! {
     fn advance_with => advance_kernel(m: &mut Motion, h: &Hht, u1: &[f64]) -> ()
 }
 
+dispatch! {
+    /// [`Motion::advance_with_history`] with the instruction set `isa` (elementwise: the same bits).
+    fn advance_with_history_with => advance_with_history_kernel(m: &mut Motion, h: &Hht, u1: &[f64], x: &mut RingVectors) -> ()
+}
+
+#[inline(always)]
+fn advance_with_history_kernel(m: &mut Motion, h: &Hht, u1: &[f64], x: &mut RingVectors) {
+    let (xm, xc) = x.interiors_mut();
+    let n = u1.len();
+    let (u, v, a, xm, xc) = (&mut m.u[..n], &mut m.v[..n], &mut m.a[..n], &mut xm[..n], &mut xc[..n]);
+    for j in 0..n {
+        let (v1, a1) = h.update(u1[j], u[j], v[j], a[j]);
+        (u[j], v[j], a[j]) = (u1[j], v1, a1);
+        [xm[j], xc[j]] = h.history_without_k(u1[j], v1, a1);
+    }
+}
+
 #[inline(always)]
 fn advance_kernel(m: &mut Motion, h: &Hht, u1: &[f64]) {
     let n = u1.len();
@@ -150,6 +184,10 @@ fn advance_kernel(m: &mut Motion, h: &Hht, u1: &[f64]) {
 /// Work memory of a step, allocated once.
 struct Work {
     x_mass_damping: RingVectors,
+    /// `x_mass_damping` holds the history of the current state at the current step size: the
+    /// last step wrote it as it advanced (set by [`Simulation::take_step`], used up by the
+    /// next step; a state or a step size set otherwise clears it).
+    history_ready: bool,
     /// The track's right-hand side: after a step, the one that gave the current displacements.
     rhs: Vec<f64>,
     rhs_next: Vec<f64>,
@@ -284,6 +322,7 @@ impl Simulation {
                 Some(t) => t.matrices.product_vectors(),
                 None => RingVectors::new(0, 0),
             },
+            history_ready: false,
             rhs: vec![0.0; ndof],
             rhs_next: vec![0.0; ndof],
             u_new: vec![0.0; ndof],
@@ -411,8 +450,10 @@ impl Simulation {
         }
     }
 
-    /// Sets the track's right-hand side to `K_eff u` (after the state or the step size changed).
+    /// Sets the track's right-hand side to `K_eff u` (after the state or the step size changed),
+    /// and leaves the history of the next step to it.
     fn refresh_track_rhs(&mut self) {
+        self.work.history_ready = false;
         if let Some(t) = &self.model.track {
             t.matrices.combination(self.op.hht.effective_weights()).mul(&self.track.u, &mut self.work.rhs);
         }
@@ -666,7 +707,9 @@ impl Simulation {
         let nw = self.model.vehicle.wheels.len();
         let w = &mut self.work;
         if let (Some(t), Some((_, compliance))) = (&self.model.track, &self.op.track) {
-            self.track.history_without_k(h, &mut w.x_mass_damping, w.isa);
+            if !std::mem::take(&mut w.history_ready) {
+                self.track.history_without_k(h, &mut w.x_mass_damping, w.isa);
+            }
             t.matrices.mul_mass_damping(&mut w.x_mass_damping, h.previous_rhs_weight(), &w.rhs, &mut w.rhs_next);
             std::mem::swap(&mut w.rhs, &mut w.rhs_next);
             // a constant load enters each step's right-hand side once: (1 + alpha) F - alpha F
@@ -746,9 +789,9 @@ impl Simulation {
             for (i, wheel) in v.wheels.iter().enumerate() {
                 let di = wheel.dof.expect("dynamic wheel");
                 w.delta0[i] = w.v_tmp[di] - w.rail_free[i] - w.irregularity_new[i];
-                for (j, other) in v.wheels.iter().enumerate() {
-                    let dj = other.dof.expect("dynamic wheel");
-                    w.compliance[i * n + j] += self.op.vehicle_inverse[(di, dj)];
+                let row = &self.op.wheel_columns[di * nw..(di + 1) * nw];
+                for (c, &g) in w.compliance[i * n..i * n + nw].iter_mut().zip(row) {
+                    *c += g;
                 }
             }
         }
@@ -780,10 +823,12 @@ impl Simulation {
             }
             factor.solve_into(&w.rhs, &mut w.u_new, &mut w.solve);
         }
+        let nw = v.wheels.len();
         for k in 0..v.ndof() {
+            let row = &self.op.wheel_columns[k * nw..(k + 1) * nw];
             let mut z = w.v_tmp[k];
-            for (wheel, f) in v.wheels.iter().zip(&w.force) {
-                z -= c1 * self.op.vehicle_inverse[(k, wheel.dof.expect("dynamic wheel"))] * f;
+            for (g, f) in row.iter().zip(&w.force) {
+                z -= c1 * g * f;
             }
             w.z_new[k] = z;
         }
@@ -802,7 +847,8 @@ impl Simulation {
     fn take_step(&mut self, h: &Hht, x_new: f64) {
         let w = &mut self.work;
         if self.model.track.is_some() {
-            self.track.advance(h, &w.u_new, w.isa);
+            self.track.advance_with_history(h, &w.u_new, &mut w.x_mass_damping, w.isa);
+            w.history_ready = true;
         }
         if self.model.vehicle.ndof() > 0 {
             self.vehicle.advance(h, &w.z_new, w.isa);
@@ -1007,6 +1053,30 @@ mod tests {
         assert_eq!(sim.save_state(), reference.save_state(), "and it goes on as if nothing happened");
     }
 
+    /// The update that writes the next step's history as it goes is the update, then the history
+    /// of the new state, bit for bit on every instruction set.
+    #[test]
+    fn advancing_with_the_history_is_advancing_then_the_history() {
+        let (n, reach) = (37, 3);
+        let state = |k: usize| (0..n).map(|j| ((j * 7919 + k) % 101) as f64 / 13.0 - 3.0).collect::<Vec<f64>>();
+        let motion = Motion { u: state(1), v: state(2), a: state(3) };
+        let u1 = state(4);
+        let h = Hht::new(0.0015, -0.1);
+        for isa in [Isa::Portable, Isa::detect()] {
+            let (mut apart, mut fused) = (motion.clone(), motion.clone());
+            let (mut x_apart, mut x_fused) = (RingVectors::new(n, reach), RingVectors::new(n, reach));
+            apart.advance(&h, &u1, isa);
+            apart.history_without_k(&h, &mut x_apart, isa);
+            fused.advance_with_history(&h, &u1, &mut x_fused, isa);
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            for (p, q) in [(&apart.u, &fused.u), (&apart.v, &fused.v), (&apart.a, &fused.a)] {
+                assert_eq!(bits(p), bits(q), "{isa:?}");
+            }
+            let (xa, xf) = (x_apart.interiors(), x_fused.interiors());
+            assert_eq!((bits(xa.0), bits(xa.1)), (bits(xf.0), bits(xf.1)), "{isa:?}");
+        }
+    }
+
     /// An operator renewed for another step size (its track factor refactored) is the operator
     /// made afresh for it, bit for bit.
     #[test]
@@ -1039,6 +1109,7 @@ mod tests {
         (0..5).for_each(|_| sim.step().unwrap());
         let far = sim.track.u.len() / 2;
         sim.track.u[far] = f64::NAN; // as a corrupted state would be
+        sim.work.history_ready = false; // the state is set apart from a step
         let before = sim.save_state();
         let e = sim.step().unwrap_err();
         assert!(e.to_string().contains("the state is no longer finite at t = 0.009000 s"), "{e}");

@@ -239,6 +239,8 @@ impl Simulation {
         self.track = t.track;
         self.vehicle = t.vehicle;
         self.work.rhs = t.rhs;
+        // the next step's history is that of the restored motion
+        self.work.history_ready = false;
         self.forces = t.forces;
         self.static_state.forces = t.static_forces;
         self.extra_irregularity_m = t.extra;
