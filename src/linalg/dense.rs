@@ -98,23 +98,51 @@ pub fn solve_identity_plus_scaled(w: &[f64], n: usize, c: f64, s: &[f64], b: &mu
     solve_identity_plus_scaled_with(Isa::detect(), w, n, c, s, b)
 }
 
-dispatch! {
-    /// Solves `(I + c W S) x = b` in place (`b` becomes `x`), with `W` symmetric positive
-    /// semi-definite (`n x n` row-major) and `S = diag(s)`, `s >= 0`: the contact iteration's
-    /// Newton system (docs/model.md#contact-iteration). With `z = S^1/2 x` it is the symmetric
-    /// `(I + c S^1/2 W S^1/2) z = S^1/2 b`, positive definite with every pivot at least 1 in
-    /// exact arithmetic, eliminated without pivoting (`L D L^T`: no pivot search, no row swaps,
-    /// one division a column), on the stack in rows padded to four AVX2 registers (8 or 16 beyond
-    /// 15 unknowns); then
-    /// `x = b - c W S^1/2 z`. Returns `false`, with `b` unchanged, for more than 63 unknowns (a
-    /// train and gap supports beyond the widest padded row), a stiffness negative or not finite,
-    /// or a pivot not positive: the caller then solves the general system ([`solve_in_place`]).
-    pub fn solve_identity_plus_scaled_with => identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool
+/// Solves `(I + c W S) x = b` in place (`b` becomes `x`), with `W` symmetric positive
+/// semi-definite (`n x n` row-major) and `S = diag(s)`, `s >= 0`: the contact iteration's Newton
+/// system (docs/model.md#contact-iteration), with the instruction set `isa` (the same bits on
+/// every one). With `z = S^1/2 x` it is the symmetric `(I + c S^1/2 W S^1/2) z = S^1/2 b`,
+/// positive definite with every pivot at least 1 in exact arithmetic, eliminated without pivoting
+/// (`L D L^T`: no pivot search, no row swaps, one division a column), on the stack in rows padded
+/// to four AVX2 registers (eight beyond 15 unknowns); then `x = b - c W S^1/2 z`. Returns
+/// `false`, with `b` unchanged, for more than 31 unknowns (a train and gap supports beyond the
+/// wide rows), a stiffness negative or not finite, or a pivot not positive: the caller then
+/// solves the general system ([`solve_in_place`]).
+pub fn solve_identity_plus_scaled_with(isa: Isa, w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool {
+    // each width its own function: the narrow rows' stack frame stays small
+    if n < NARROW_ROW {
+        narrow_rows_with(isa, w, n, c, s, b)
+    } else if n < WIDE_ROW {
+        wide_rows_with(isa, w, n, c, s, b)
+    } else {
+        false
+    }
 }
 
-/// Values in a padded row of [`padded_kernel`]: four AVX2 registers, or eight or sixteen for the
-/// larger systems of longer trains and of gap supports.
-const PADDED_ROWS: [usize; 3] = [16, 32, 64];
+dispatch! {
+    /// [`padded_kernel`] in rows of [`NARROW_ROW`].
+    fn narrow_rows_with => narrow_rows_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool
+}
+
+dispatch! {
+    /// [`padded_kernel`] in rows of [`WIDE_ROW`].
+    fn wide_rows_with => wide_rows_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool
+}
+
+#[inline(always)]
+fn narrow_rows_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool {
+    padded_kernel::<NARROW_ROW>(w, n, c, s, b)
+}
+
+#[inline(always)]
+fn wide_rows_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool {
+    padded_kernel::<WIDE_ROW>(w, n, c, s, b)
+}
+
+/// Values in a padded row of [`padded_kernel`]: four AVX2 registers (up to 15 unknowns: the
+/// Thalys's 14 wheels), or eight for longer trains and for gap supports beside the wheels.
+const NARROW_ROW: usize = 16;
+const WIDE_ROW: usize = 32;
 
 /// `S^1/2` of the stiffnesses `s` (`n` of them) in `root`; false if one is negative or not finite.
 #[inline(always)]
@@ -138,21 +166,6 @@ fn unscale(w: &[f64], n: usize, c: f64, root: &[f64], z: &[f64], b: &mut [f64]) 
         for (bi, &wji) in b.iter_mut().zip(w_row) {
             *bi -= r * wji;
         }
-    }
-}
-
-/// [`solve_identity_plus_scaled_with`] in the narrowest padded rows that hold the system and its
-/// right-hand side (its last column); false beyond the widest.
-#[inline(always)]
-fn identity_plus_scaled_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bool {
-    if n < PADDED_ROWS[0] {
-        padded_kernel::<{ PADDED_ROWS[0] }>(w, n, c, s, b)
-    } else if n < PADDED_ROWS[1] {
-        padded_kernel::<{ PADDED_ROWS[1] }>(w, n, c, s, b)
-    } else if n < PADDED_ROWS[2] {
-        padded_kernel::<{ PADDED_ROWS[2] }>(w, n, c, s, b)
-    } else {
-        false
     }
 }
 
@@ -279,18 +292,18 @@ mod tests {
     }
 
     /// `(I + c W S) x = b` solved in its symmetric form is the general solve's `x` (to rounding),
-    /// on every instruction set bit for bit, up to 63 unknowns; a negative stiffness, and more
+    /// on every instruction set bit for bit, up to 31 unknowns; a negative stiffness, and more
     /// unknowns (the caller's general solve), are refused with `b` untouched.
     #[test]
     fn the_symmetric_newton_solve_is_the_general_one() {
-        // 14: the Thalys; 15, 31, 63: the most the rows of 16, 32 and 64 take; 17: the Thalys on
-        // three hanging sleepers
-        for n in [3, 14, 15, 16, 17, 31, 32, 63] {
+        // 14: the Thalys; 15, 31: the most the rows of 16 and 32 take; 17: the Thalys on three
+        // hanging sleepers; 26: the Thalys of 10 coaches
+        for n in [3, 14, 15, 16, 17, 26, 31] {
             symmetric_newton_solve_of(n);
         }
-        let (w, s, b) = newton_system(64);
+        let (w, s, b) = newton_system(32);
         let mut y = b.clone();
-        assert!(!super::solve_identity_plus_scaled(&w, 64, 1.3, &s, &mut y));
+        assert!(!super::solve_identity_plus_scaled(&w, 32, 1.3, &s, &mut y));
         assert_eq!(y, b);
     }
 
