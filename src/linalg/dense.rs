@@ -139,9 +139,12 @@ fn wide_rows_kernel(w: &[f64], n: usize, c: f64, s: &[f64], b: &mut [f64]) -> bo
     padded_kernel::<WIDE_ROW>(w, n, c, s, b)
 }
 
-/// Values in a padded row of [`padded_kernel`]: four AVX2 registers (up to 15 unknowns: the
-/// Thalys's 14 wheels), or eight for longer trains and for gap supports beside the wheels.
+/// Values in a narrow padded row of [`padded_kernel`]: four AVX2 registers, up to 15 unknowns
+/// (the Thalys's 14 wheels).
 const NARROW_ROW: usize = 16;
+
+/// Values in a wide padded row: eight AVX2 registers, up to 31 unknowns (longer trains, and gap
+/// supports beside the wheels).
 const WIDE_ROW: usize = 32;
 
 /// `S^1/2` of the stiffnesses `s` (`n` of them) in `root`; false if one is negative or not finite.
